@@ -1,0 +1,153 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+#include "precomp.hpp"
+#include "core_objective.hpp"
+
+#include <Eigen/Cholesky>
+
+namespace cv { namespace multihomography { namespace detail {
+
+typedef Eigen::Matrix<double, 12, 12> Matrix12d;
+typedef Eigen::Matrix<double, 12, 1> Vector12d;
+typedef Eigen::Matrix<double, 12, 4> Matrix124d;
+typedef Eigen::Matrix<double, 9, 12> Matrix912d;
+
+namespace {
+
+// Normal equations of (8) linearized at a model, split into the global unknowns g = (u, t)
+// and the per-plane unknowns p_i = (d_i, v_i). Column i of the model moves by
+// E_g,i dg + E_p,i dp_i with E_g,i = [d_i I_9, I_3 kron v_i] and E_p,i = [u, U_t].
+struct NormalEquations
+{
+    Matrix12d Agg;
+    Vector12d bg;
+    std::vector<Matrix124d> Agp;
+    std::vector<Eigen::Matrix4d> App;
+    std::vector<Eigen::Vector4d> bp;
+};
+
+NormalEquations linearize(const std::vector<Vector9d>& h, const std::vector<ColumnWeight>& w,
+                          const CoreModel& m)
+{
+    const size_t n = h.size();
+    const Matrix93d Ut = translationBasis(m.t);
+    NormalEquations ne;
+    ne.Agg.setZero();
+    ne.bg.setZero();
+    ne.Agp.resize(n);
+    ne.App.resize(n);
+    ne.bp.resize(n);
+    for (size_t i = 0; i < n; i++)
+    {
+        Matrix912d Eg;
+        Eg.leftCols<9>() = m.d[i] * Matrix9d::Identity();
+        Eg.rightCols<3>() = planeBasis(m.v[i]);
+        Matrix94d Ep;
+        Ep.col(0) = m.u;
+        Ep.rightCols<3>() = Ut;
+        const Vector9d r = h[i] - modelColumn(m, (int)i);
+        const Eigen::Matrix<double, 12, 9> EgW = Eg.transpose() * w[i].W;
+        const Eigen::Matrix<double, 4, 9> EpW = Ep.transpose() * w[i].W;
+        ne.Agg += EgW * Eg;
+        ne.bg += EgW * r;
+        ne.Agp[i] = EgW * Ep;
+        ne.App[i] = EpW * Ep;
+        ne.bp[i] = EpW * r;
+    }
+    return ne;
+}
+
+// Rows of the gauge constraints on dg: u^T du = 0, t^T dt = 0, U_t^T du = 0.
+Eigen::Matrix<double, 5, 12> gaugeRows(const CoreModel& m)
+{
+    Eigen::Matrix<double, 5, 12> G = Eigen::Matrix<double, 5, 12>::Zero();
+    G.block<1, 9>(0, 0) = m.u.transpose();
+    G.block<1, 3>(1, 9) = m.t.transpose();
+    G.block<3, 9>(2, 0) = translationBasis(m.t).transpose();
+    return G;
+}
+
+// The damped step, with the per-plane unknowns eliminated (Schur complement on g).
+CoreModel dampedStep(const NormalEquations& ne, const CoreModel& m, double lambda)
+{
+    const size_t n = ne.App.size();
+    const Eigen::Matrix<double, 5, 12> G = gaugeRows(m);
+    Matrix12d S = ne.Agg;
+    S.diagonal() += lambda * ne.Agg.diagonal();
+    // Adding rho G^T G leaves the solution in the directions the objective sees unchanged and
+    // selects the step with G dg = 0 among those that differ by a gauge motion.
+    const double rho = std::max(ne.Agg.trace() / 12.0, 1e-300);
+    S += rho * G.transpose() * G;
+    Vector12d rhs = ne.bg;
+    std::vector<Eigen::LDLT<Eigen::Matrix4d> > local(n);
+    for (size_t i = 0; i < n; i++)
+    {
+        Eigen::Matrix4d A = ne.App[i];
+        A.diagonal() += lambda * ne.App[i].diagonal();
+        A.diagonal().array() += 1e-12 * std::max(ne.App[i].trace(), 1e-300);
+        local[i].compute(A);
+        S -= ne.Agp[i] * local[i].solve(ne.Agp[i].transpose());
+        rhs -= ne.Agp[i] * local[i].solve(ne.bp[i]);
+    }
+    const Vector12d dg = S.ldlt().solve(rhs);
+    CoreModel next = m;
+    next.u += dg.head<9>();
+    next.t += dg.tail<3>();
+    for (size_t i = 0; i < n; i++)
+    {
+        const Eigen::Vector4d dp = local[i].solve(ne.bp[i] - ne.Agp[i].transpose() * dg);
+        next.d[i] += dp[0];
+        next.v[i] += dp.tail<3>();
+    }
+    normalizeGauge(next);
+    return next;
+}
+
+} // namespace
+
+CoreSolution solveCoreLM(const std::vector<Vector9d>& h, const std::vector<ColumnWeight>& w,
+                         const CoreModel& start, int maxIterations, double epsilon)
+{
+    CoreSolution s;
+    s.model = start;
+    normalizeGauge(s.model);
+    s.objective = coreObjective(h, w, s.model);
+    s.iterations = 0;
+    s.converged = false;
+    double lambda = 1e-4;
+    NormalEquations ne = linearize(h, w, s.model);
+    while (s.iterations < maxIterations)
+    {
+        const CoreModel next = dampedStep(ne, s.model, lambda);
+        const double objective = coreObjective(h, w, next);
+        s.iterations++;
+        if (std::isfinite(objective) && objective <= s.objective)
+        {
+            const double change = s.objective - objective;
+            s.model = next;
+            s.objective = objective;
+            lambda = std::max(lambda * 0.1, 1e-15);
+            if (change < epsilon)
+            {
+                s.converged = true;
+                break;
+            }
+            ne = linearize(h, w, s.model);
+        }
+        else
+        {
+            lambda *= 10;
+            // No decrease even with a vanishing step: a minimum to machine precision.
+            if (lambda > 1e12)
+            {
+                s.converged = true;
+                break;
+            }
+        }
+    }
+    return s;
+}
+
+}}} // namespace cv::multihomography::detail

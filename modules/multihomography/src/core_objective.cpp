@@ -1,0 +1,125 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+#include "precomp.hpp"
+#include "core_objective.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
+
+namespace cv { namespace multihomography { namespace detail {
+
+ColumnWeight columnWeight(const Vector9d& h, const Matrix9d& covariance)
+{
+    // W = C^+ + (tr(C^+) / 8) h h^T, built from the eigenvectors of C orthogonal to h.
+    const Vector9d hn = h.normalized();
+    const Matrix9d P = Matrix9d::Identity() - hn * hn.transpose();
+    Eigen::SelfAdjointEigenSolver<Matrix9d> eig(P * covariance * P);
+    const Eigen::Matrix<double, 9, 1> lambda = eig.eigenvalues();
+    const Matrix9d& E = eig.eigenvectors();
+    const double lmax = std::max(lambda[8], 1e-300);
+    // Columns of L: e_k / sqrt(lambda_k) for the 8 eigenvectors orthogonal to h (the smallest
+    // eigenvalue belongs to h), and sqrt(w) h.
+    ColumnWeight out;
+    double traceInv = 0;
+    int col = 0;
+    for (int k = 0; k < 9; k++)
+    {
+        const Vector9d e = E.col(k);
+        if (k == 0 && std::abs(e.dot(hn)) > 0.5)
+            continue;
+        if (col == 8)
+            break;
+        const double lk = std::max(lambda[k], 1e-12 * lmax);
+        out.L.col(col++) = e / std::sqrt(lk);
+        traceInv += 1.0 / lk;
+    }
+    out.L.col(8) = std::sqrt(traceInv / 8.0) * hn;
+    out.W = out.L * out.L.transpose();
+    return out;
+}
+
+ColumnWeight identityWeight()
+{
+    ColumnWeight out;
+    out.W.setIdentity();
+    out.L.setIdentity();
+    return out;
+}
+
+Matrix93d translationBasis(const Eigen::Vector3d& t)
+{
+    Matrix93d U = Matrix93d::Zero();
+    for (int r = 0; r < 3; r++)
+        U.block<3, 3>(3 * r, 0) = t[r] * Eigen::Matrix3d::Identity();
+    return U;
+}
+
+Matrix93d planeBasis(const Eigen::Vector3d& v)
+{
+    Matrix93d K = Matrix93d::Zero();
+    for (int r = 0; r < 3; r++)
+        K.block<3, 1>(3 * r, r) = v;
+    return K;
+}
+
+Vector9d modelColumn(const CoreModel& m, int i)
+{
+    return m.u * m.d[i] + translationBasis(m.t) * m.v[i];
+}
+
+double coreObjective(const std::vector<Vector9d>& h, const std::vector<ColumnWeight>& w,
+                     const CoreModel& m)
+{
+    double sum = 0;
+    for (size_t i = 0; i < h.size(); i++)
+    {
+        const Vector9d r = h[i] - modelColumn(m, (int)i);
+        sum += r.dot(w[i].W * r);
+    }
+    return sum;
+}
+
+void normalizeGauge(CoreModel& m)
+{
+    const double tn = m.t.norm();
+    if (tn > 0)
+    {
+        m.t /= tn;
+        for (Eigen::Vector3d& v : m.v)
+            v *= tn;
+    }
+    const Matrix93d Ut = translationBasis(m.t);
+    const Eigen::Vector3d w = Ut.transpose() * m.u;
+    const Vector9d uPerp = m.u - Ut * w;
+    const double un = uPerp.norm();
+    if (un > 0)
+    {
+        m.u = uPerp / un;
+        for (size_t i = 0; i < m.v.size(); i++)
+            m.v[i] += m.d[i] * w;
+        m.d *= un;
+    }
+}
+
+CoreModel initialModel(const std::vector<Vector9d>& h, const Eigen::Vector3d& t0)
+{
+    const int n = (int)h.size();
+    CoreModel m;
+    m.t = t0.normalized();
+    const Matrix93d Ut = translationBasis(m.t);
+    const Matrix9d P = Matrix9d::Identity() - Ut * Ut.transpose();
+    Eigen::Matrix<double, 9, Eigen::Dynamic> H(9, n);
+    for (int i = 0; i < n; i++)
+        H.col(i) = h[i];
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(P * H, Eigen::ComputeThinU | Eigen::ComputeThinV);
+    m.u = svd.matrixU().col(0);
+    m.d = svd.singularValues()[0] * svd.matrixV().col(0);
+    m.v.resize(n);
+    for (int i = 0; i < n; i++)
+        m.v[i] = Ut.transpose() * (h[i] - m.u * m.d[i]);
+    return m;
+}
+
+}}} // namespace cv::multihomography::detail

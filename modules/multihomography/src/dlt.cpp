@@ -1,0 +1,116 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+#include "precomp.hpp"
+#include "dlt.hpp"
+
+#include <Eigen/SVD>
+
+namespace cv { namespace multihomography { namespace detail {
+
+Eigen::Matrix<double, 3, 9> dltRows(const Eigen::Vector2d& x, const Eigen::Vector2d& xp)
+{
+    const Eigen::RowVector3d X(x.x(), x.y(), 1.0);
+    Eigen::Matrix<double, 3, 9> A = Eigen::Matrix<double, 3, 9>::Zero();
+    // (11): [0, -x^T, x2' x^T; x^T, 0, -x1' x^T; -x2' x^T, x1' x^T, 0]
+    A.block<1, 3>(0, 3) = -X;
+    A.block<1, 3>(0, 6) = xp.y() * X;
+    A.block<1, 3>(1, 0) = X;
+    A.block<1, 3>(1, 6) = -xp.x() * X;
+    A.block<1, 3>(2, 0) = -xp.y() * X;
+    A.block<1, 3>(2, 3) = xp.x() * X;
+    return A;
+}
+
+Eigen::MatrixXd dltDesignMatrix(const PlanePoints& plane)
+{
+    const int p = plane.size();
+    Eigen::MatrixXd A(3 * p, 9);
+    for (int j = 0; j < p; j++)
+        A.block<3, 9>(3 * j, 0) = dltRows(plane.src.col(j), plane.dst.col(j));
+    return A;
+}
+
+Eigen::Matrix<double, 3, 4> dltResidualJacobian(const Eigen::Matrix3d& H,
+                                                const Eigen::Vector2d& x,
+                                                const Eigen::Vector2d& xp)
+{
+    // r = (-a2 + x2' a3, a1 - x1' a3, -x2' a1 + x1' a2) with a = H (x1, x2, 1)^T
+    const Eigen::Vector3d a = H * Eigen::Vector3d(x.x(), x.y(), 1.0);
+    Eigen::Matrix<double, 3, 4> G;
+    for (int k = 0; k < 2; k++)
+    {
+        const Eigen::Vector3d da = H.col(k);
+        G.col(k) << -da[1] + xp.y() * da[2], da[0] - xp.x() * da[2],
+                    -xp.y() * da[0] + xp.x() * da[1];
+    }
+    G.col(2) << 0, -a[2], a[1];
+    G.col(3) << a[2], 0, -a[0];
+    return G;
+}
+
+NullVector leastRightSingularVector(const Eigen::MatrixXd& B)
+{
+    const Eigen::Index k = B.cols();
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(B, Eigen::ComputeFullV);
+    const Eigen::VectorXd& s = svd.singularValues();
+    const Eigen::MatrixXd& V = svd.matrixV();
+    NullVector out;
+    // JacobiSVD of a matrix with fewer rows than columns still returns k singular values.
+    out.x = V.col(k - 1);
+    out.normalPinv = Eigen::MatrixXd::Zero(k, k);
+    out.conditioning = (k >= 2 && s[0] > 0) ? s[k - 2] / s[0] : 0.0;
+    for (Eigen::Index i = 0; i + 1 < k; i++)
+        if (s[i] > 0)
+            out.normalPinv += V.col(i) * V.col(i).transpose() / (s[i] * s[i]);
+    return out;
+}
+
+DltResult estimateDlt(const PlanePoints& plane)
+{
+    DltResult r;
+    r.null = leastRightSingularVector(dltDesignMatrix(plane));
+    r.h = r.null.x;
+    return r;
+}
+
+Eigen::MatrixXd nullVectorCovariance(const PlanePoints& plane, const Eigen::MatrixXd& U,
+                                     const NullVector& null, double sigma, double s, double sp)
+{
+    const Eigen::Index k = U.cols();
+    const Vector9d h = U * null.x;
+    const Eigen::Matrix3d H = unvecRowMajor(h);
+    const Eigen::Vector4d pi(s * s, s * s, sp * sp, sp * sp);
+    Eigen::MatrixXd middle = Eigen::MatrixXd::Zero(k, k);
+    for (int j = 0; j < plane.size(); j++)
+    {
+        const Eigen::MatrixXd Bj = dltRows(plane.src.col(j), plane.dst.col(j)) * U;
+        const Eigen::Matrix<double, 3, 4> G =
+            dltResidualJacobian(H, plane.src.col(j), plane.dst.col(j));
+        const Eigen::Matrix3d Mj = G * pi.asDiagonal() * G.transpose();
+        middle.noalias() += Bj.transpose() * Mj * Bj;
+    }
+    return sigma * sigma * null.normalPinv * middle * null.normalPinv;
+}
+
+double sampsonSum(const PlanePoints& plane, const Eigen::Matrix3d& H, double s, double sp)
+{
+    const Vector9d h = vecRowMajor(H);
+    const Eigen::Vector4d pi(s * s, s * s, sp * sp, sp * sp);
+    double sum = 0;
+    for (int j = 0; j < plane.size(); j++)
+    {
+        const Eigen::Vector2d r =
+            (dltRows(plane.src.col(j), plane.dst.col(j)) * h).head<2>();
+        const Eigen::Matrix<double, 2, 4> G =
+            dltResidualJacobian(H, plane.src.col(j), plane.dst.col(j)).topRows<2>();
+        const Eigen::Matrix2d C = G * pi.asDiagonal() * G.transpose();
+        const double det = C.determinant();
+        if (det > 0)
+            sum += r.dot(C.inverse() * r);
+    }
+    return sum;
+}
+
+}}} // namespace cv::multihomography::detail

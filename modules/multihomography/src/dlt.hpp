@@ -1,0 +1,61 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+#ifndef OPENCV_MULTIHOMOGRAPHY_DLT_HPP
+#define OPENCV_MULTIHOMOGRAPHY_DLT_HPP
+
+#include "plane_data.hpp"
+#include <Eigen/Core>
+
+namespace cv { namespace multihomography { namespace detail {
+
+//! The 3x9 block (11) of one correspondence x -> x': A_j h = x' x (H x) with x = (x1, x2, 1).
+Eigen::Matrix<double, 3, 9> dltRows(const Eigen::Vector2d& x, const Eigen::Vector2d& xp);
+
+//! The stacked 3p x 9 design matrix (12).
+Eigen::MatrixXd dltDesignMatrix(const PlanePoints& plane);
+
+//! Jacobian of the algebraic residual A_j h with respect to (x1, x2, x1', x2') at fixed h.
+Eigen::Matrix<double, 3, 4> dltResidualJacobian(const Eigen::Matrix3d& H,
+                                                const Eigen::Vector2d& x,
+                                                const Eigen::Vector2d& xp);
+
+//! The unit null vector of a design matrix B (least right singular vector) and the
+//! pseudo-inverse of B^T B restricted to the complement of that vector.
+struct NullVector
+{
+    Eigen::VectorXd x;
+    Eigen::MatrixXd normalPinv;
+    //! Ratio of the second-smallest to the largest singular value of B: 0 when the null space
+    //! is not one-dimensional (collinear or repeated points).
+    double conditioning;
+};
+NullVector leastRightSingularVector(const Eigen::MatrixXd& B);
+
+//! Normalized-DLT estimate of one plane, in the coordinates of `plane` (already normalized).
+struct DltResult
+{
+    Vector9d h; //!< unit norm, row-major
+    NullVector null;
+};
+DltResult estimateDlt(const PlanePoints& plane);
+
+/** First-order covariance of the null vector x of B = A U (Appendix D, Chen & Suter 2008):
+\f[ \delta x = -(B^T B)^+ B^T \frac{\partial (A h)}{\partial e} \delta e , \quad h = U x, \f]
+so that \f$C_x = (B^T B)^+ \left(\sum_j B_j^T G_j \Pi_j G_j^T B_j\right) (B^T B)^+\f$, where
+\f$G_j\f$ is dltResidualJacobian and \f$\Pi_j = \sigma^2 diag(s^2, s^2, s'^2, s'^2)\f$ the noise of
+the normalized point coordinates: pixel noise sigma times the normalization scales s (view 1)
+and s' (view 2). U is 9 x k (the identity for the plain DLT). Returns the k x k covariance. */
+Eigen::MatrixXd nullVectorCovariance(const PlanePoints& plane, const Eigen::MatrixXd& U,
+                                     const NullVector& null, double sigma, double s, double sp);
+
+/** Sum of the Sampson errors of H over the plane, in pixels^2: each correspondence contributes
+\f$r_j^T (G_j \Pi^0_j G_j^T)^{-1} r_j\f$ with \f$r_j\f$ the first two rows of \f$A_j h\f$ and
+\f$\Pi^0_j = diag(s^2, s^2, s'^2, s'^2)\f$. Its expectation is \f$\sigma^2 (2p - 8)\f$ at the
+DLT estimate (first order), which gives the noise estimate of planeSigma. */
+double sampsonSum(const PlanePoints& plane, const Eigen::Matrix3d& H, double s, double sp);
+
+}}} // namespace cv::multihomography::detail
+
+#endif

@@ -1,0 +1,190 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+#include "precomp.hpp"
+#include "input_validation.hpp"
+
+namespace cv { namespace multihomography { namespace detail {
+
+static bool isArrayOfArrays(InputArrayOfArrays a)
+{
+    const _InputArray::KindFlag k = a.kind();
+    return k == _InputArray::STD_VECTOR_MAT || k == _InputArray::STD_VECTOR_VECTOR ||
+           k == _InputArray::STD_ARRAY_MAT || k == _InputArray::STD_VECTOR_UMAT;
+}
+
+static int countSets(InputArrayOfArrays a, const char* name)
+{
+    if (!isArrayOfArrays(a))
+        CV_Error_(Error::StsBadArg, ("%s: expected one point set per plane (a vector of Mat or "
+                                     "of vector<Point2f>/vector<Point2d>)", name));
+    return (int)a.total();
+}
+
+// One point set as a 2 x N matrix.
+static Eigen::Matrix2Xd readPointSet(InputArrayOfArrays a, int i, const char* name)
+{
+    const Mat m = a.getMat(i);
+    const int count = m.checkVector(2);
+    if (count < 0 || (m.depth() != CV_32F && m.depth() != CV_64F))
+        CV_Error_(Error::StsUnsupportedFormat,
+                  ("%s[%d]: expected an Nx2 or Nx1x2 CV_32F/CV_64F array or a vector of "
+                   "Point2f/Point2d, got %dx%d type %s", name, i, m.rows, m.cols,
+                   typeToString(m.type()).c_str()));
+    Mat m64;
+    m.reshape(1, count).convertTo(m64, CV_64F);
+    if (!checkRange(m64, true, nullptr, -DBL_MAX, DBL_MAX))
+        CV_Error_(Error::StsBadArg, ("%s[%d]: expected finite coordinates, found NaN or Inf",
+                                     name, i));
+    Eigen::Matrix2Xd x(2, count);
+    for (int j = 0; j < count; j++)
+        x.col(j) = Eigen::Vector2d(m64.at<double>(j, 0), m64.at<double>(j, 1));
+    return x;
+}
+
+static std::vector<uchar> readMask(InputArrayOfArrays masks, int i, int count)
+{
+    const Mat m = masks.getMat(i);
+    if (m.type() != CV_8UC1 || (int)m.total() != count)
+        CV_Error_(Error::StsBadArg, ("masks[%d]: expected a CV_8U mask with one entry per point "
+                                     "(%d), got %d entries of type %s", i, count,
+                                     (int)m.total(), typeToString(m.type()).c_str()));
+    const Mat c = m.isContinuous() ? m : m.clone();
+    return std::vector<uchar>(c.ptr(), c.ptr() + count);
+}
+
+static Matx33d readHomography(InputArrayOfArrays hs, int i)
+{
+    const Mat m = hs.getMat(i);
+    if (m.rows != 3 || m.cols != 3 || m.channels() != 1 ||
+        (m.depth() != CV_32F && m.depth() != CV_64F))
+        CV_Error_(Error::StsBadArg, ("initialHomographies[%d]: expected a 3x3 CV_32F/CV_64F "
+                                     "matrix", i));
+    Matx33d H;
+    m.convertTo(H, CV_64F);
+    if (!checkRange(H, true, nullptr, -DBL_MAX, DBL_MAX) || std::abs(determinant(H)) < 1e-300)
+        CV_Error_(Error::StsBadArg, ("initialHomographies[%d]: expected a finite invertible "
+                                     "3x3 matrix", i));
+    return H;
+}
+
+static double transfer2(const Matx33d& H, const Eigen::Vector2d& x, const Eigen::Vector2d& y)
+{
+    const Vec3d p = H * Vec3d(x.x(), x.y(), 1.0);
+    if (p[2] == 0)
+        return DBL_MAX;
+    const double dx = p[0] / p[2] - y.x(), dy = p[1] / p[2] - y.y();
+    return dx * dx + dy * dy;
+}
+
+std::vector<PlanePoints> readPlanes(InputArrayOfArrays srcPoints, InputArrayOfArrays dstPoints,
+                                    InputArrayOfArrays masks,
+                                    InputArrayOfArrays initialHomographies,
+                                    double inlierThreshold)
+{
+    const int n = countSets(srcPoints, "srcPoints");
+    const int nDst = countSets(dstPoints, "dstPoints");
+    if (n != nDst)
+        CV_Error_(Error::StsBadSize, ("dstPoints: expected as many point sets as srcPoints (%d), "
+                                      "got %d", n, nDst));
+    if (n < 1)
+        CV_Error(Error::StsBadArg, "srcPoints: expected at least one plane, got none");
+    const bool haveMasks = !masks.empty();
+    const bool haveH = !initialHomographies.empty();
+    if (haveMasks && (!isArrayOfArrays(masks) || (int)masks.total() != n))
+        CV_Error_(Error::StsBadSize, ("masks: expected one mask per plane (%d)", n));
+    if (haveH && (!isArrayOfArrays(initialHomographies) ||
+                  (int)initialHomographies.total() != n))
+        CV_Error_(Error::StsBadSize, ("initialHomographies: expected one 3x3 matrix per plane "
+                                      "(%d)", n));
+
+    std::vector<PlanePoints> planes(n);
+    for (int i = 0; i < n; i++)
+    {
+        const Eigen::Matrix2Xd src = readPointSet(srcPoints, i, "srcPoints");
+        const Eigen::Matrix2Xd dst = readPointSet(dstPoints, i, "dstPoints");
+        if (src.cols() != dst.cols())
+            CV_Error_(Error::StsBadSize, ("dstPoints[%d]: expected as many points as "
+                                          "srcPoints[%d] (%d), got %d", i, i, (int)src.cols(),
+                                          (int)dst.cols()));
+        const int count = (int)src.cols();
+        std::vector<uchar> inlier(count, 1);
+        if (haveMasks)
+            inlier = readMask(masks, i, count);
+        else if (haveH)
+        {
+            const Matx33d H = readHomography(initialHomographies, i);
+            const Matx33d Hinv = H.inv();
+            const double t2 = inlierThreshold * inlierThreshold;
+            for (int j = 0; j < count; j++)
+                inlier[j] = transfer2(H, src.col(j), dst.col(j)) +
+                            transfer2(Hinv, dst.col(j), src.col(j)) < t2;
+        }
+        int kept = 0;
+        for (int j = 0; j < count; j++)
+            kept += inlier[j] != 0;
+        if (kept < 4)
+            CV_Error_(Error::StsBadArg, ("srcPoints[%d]: expected at least 4 (inlier) points, "
+                                         "got %d", i, kept));
+        planes[i].src.resize(2, kept);
+        planes[i].dst.resize(2, kept);
+        for (int j = 0, k = 0; j < count; j++)
+            if (inlier[j])
+            {
+                planes[i].src.col(k) = src.col(j);
+                planes[i].dst.col(k++) = dst.col(j);
+            }
+    }
+    return planes;
+}
+
+void validateParams(const RefineHomographiesParams& params, int n)
+{
+    const int m = params.method;
+    if (m != REFINE_HOMOGRAPHIES_DLT && m != REFINE_HOMOGRAPHIES_RANK4 &&
+        m != REFINE_HOMOGRAPHIES_SUBSPACE)
+        CV_Error_(Error::StsBadArg, ("params.method: expected REFINE_HOMOGRAPHIES_DLT (0), "
+                                     "_RANK4 (1) or _SUBSPACE (2), got %d", m));
+    if (m == REFINE_HOMOGRAPHIES_RANK4 && n < 5)
+        CV_Error_(Error::StsBadArg, ("srcPoints: REFINE_HOMOGRAPHIES_RANK4 expects at least 5 "
+                                     "planes, got %d", n));
+    const int init = params.initialization;
+    if (init < REFINE_HOMOGRAPHIES_INIT_HOMOGRAPHIES || init > REFINE_HOMOGRAPHIES_INIT_BOTH)
+        CV_Error_(Error::StsBadArg, ("params.initialization: expected a non-empty combination "
+                                     "of REFINE_HOMOGRAPHIES_INIT_HOMOGRAPHIES (1) and "
+                                     "_INIT_EPIPOLE (2), got %d", init));
+    if (params.solver != REFINE_HOMOGRAPHIES_SOLVER_LM &&
+        params.solver != REFINE_HOMOGRAPHIES_SOLVER_ALTERNATION)
+        CV_Error_(Error::StsBadArg, ("params.solver: expected REFINE_HOMOGRAPHIES_SOLVER_LM (0) "
+                                     "or _ALTERNATION (1), got %d", params.solver));
+    const TermCriteria& c = params.criteria;
+    if (!c.isValid() || ((c.type & TermCriteria::COUNT) && c.maxCount < 1) ||
+        ((c.type & TermCriteria::EPS) && !(c.epsilon >= 0 && std::isfinite(c.epsilon))))
+        CV_Error(Error::StsBadArg, "params.criteria: expected COUNT with maxCount >= 1 and/or "
+                                   "EPS with a finite epsilon >= 0");
+    if (!(params.inlierThreshold > 0) || !std::isfinite(params.inlierThreshold))
+        CV_Error_(Error::StsBadArg, ("params.inlierThreshold: expected a positive finite "
+                                     "threshold in pixels, got %g", params.inlierThreshold));
+    if (m == REFINE_HOMOGRAPHIES_SUBSPACE)
+    {
+        if (n < 2)
+            CV_Error_(Error::StsBadArg, ("srcPoints: REFINE_HOMOGRAPHIES_SUBSPACE expects at "
+                                         "least 2 planes, got %d", n));
+        if (n == 2 && !(init & REFINE_HOMOGRAPHIES_INIT_EPIPOLE))
+            CV_Error(Error::StsBadArg, "params.initialization: with 2 planes the translation "
+                                       "can only come from the epipole; expected "
+                                       "REFINE_HOMOGRAPHIES_INIT_EPIPOLE or _INIT_BOTH");
+    }
+}
+
+void checkPlaneDetermined(double conditioning, int plane)
+{
+    if (!(conditioning > 1e-10))
+        CV_Error_(Error::StsBadArg, ("srcPoints[%d], dstPoints[%d]: the points do not determine "
+                                     "a homography (expected at least 4 points in general "
+                                     "position; found collinear or repeated points)", plane,
+                                     plane));
+}
+
+}}} // namespace cv::multihomography::detail

@@ -1,0 +1,28 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+#ifndef OPENCV_MULTIHOMOGRAPHY_INPUT_VALIDATION_HPP
+#define OPENCV_MULTIHOMOGRAPHY_INPUT_VALIDATION_HPP
+
+#include "plane_data.hpp"
+
+namespace cv { namespace multihomography { namespace detail {
+
+/** Reads the per-plane point sets, checks every argument and keeps each plane's inliers.
+Every failure raises cv::Exception (StsBadArg, or StsBadSize/StsUnsupportedFormat for shapes and
+types) whose message starts with the argument's name, e.g. "srcPoints[2]: ...". */
+std::vector<PlanePoints> readPlanes(InputArrayOfArrays srcPoints, InputArrayOfArrays dstPoints,
+                                    InputArrayOfArrays masks,
+                                    InputArrayOfArrays initialHomographies,
+                                    double inlierThreshold);
+
+//! Checks the fields of the parameters against the method and the number of planes.
+void validateParams(const RefineHomographiesParams& params, int numPlanes);
+
+//! Raises when a plane's points (in normalized coordinates) do not determine a homography.
+void checkPlaneDetermined(double conditioning, int plane);
+
+}}} // namespace cv::multihomography::detail
+
+#endif

@@ -1,0 +1,32 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+#ifndef OPENCV_MULTIHOMOGRAPHY_NORMALIZATION_HPP
+#define OPENCV_MULTIHOMOGRAPHY_NORMALIZATION_HPP
+
+#include "plane_data.hpp"
+#include <Eigen/Core>
+
+namespace cv { namespace multihomography { namespace detail {
+
+//! Normalizing similarity (13) of Hartley: the centroid of `points` goes to the origin and
+//! their mean distance from it becomes sqrt(2). Returns false when all points coincide.
+bool normalizingTransform(const std::vector<const Eigen::Matrix2Xd*>& points, Eigen::Matrix3d& T);
+
+//! The joint normalization of step 1 of Sect. 4.2: one T for all view-1 points, one T' for all
+//! view-2 points. Returns false when either view's points all coincide.
+bool jointNormalization(const std::vector<PlanePoints>& planes, Eigen::Matrix3d& T,
+                        Eigen::Matrix3d& Tp);
+
+//! Applies x <- T x (inhomogeneous) to both views of every plane.
+std::vector<PlanePoints> normalizePlanes(const std::vector<PlanePoints>& planes,
+                                         const Eigen::Matrix3d& T, const Eigen::Matrix3d& Tp);
+
+//! Denormalization (14): H = T'^-1 Hn T.
+Eigen::Matrix3d denormalizeHomography(const Eigen::Matrix3d& Hn, const Eigen::Matrix3d& T,
+                                      const Eigen::Matrix3d& Tp);
+
+}}} // namespace cv::multihomography::detail
+
+#endif

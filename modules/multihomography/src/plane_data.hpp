@@ -1,0 +1,66 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+#ifndef OPENCV_MULTIHOMOGRAPHY_PLANE_DATA_HPP
+#define OPENCV_MULTIHOMOGRAPHY_PLANE_DATA_HPP
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace cv { namespace multihomography { namespace detail {
+
+typedef Eigen::Matrix<double, 9, 1> Vector9d;
+typedef Eigen::Matrix<double, 9, 9> Matrix9d;
+typedef Eigen::Matrix<double, 9, 3> Matrix93d;
+typedef Eigen::Matrix<double, 9, 4> Matrix94d;
+
+//! The correspondences of one plane: column j of `src` maps to column j of `dst`.
+struct PlanePoints
+{
+    Eigen::Matrix2Xd src;
+    Eigen::Matrix2Xd dst;
+    int size() const { return (int)src.cols(); }
+};
+
+//! All planes' correspondences as one set.
+inline PlanePoints concatenatePlanes(const std::vector<PlanePoints>& planes)
+{
+    Eigen::Index total = 0;
+    for (const PlanePoints& p : planes)
+        total += p.size();
+    PlanePoints all;
+    all.src.resize(2, total);
+    all.dst.resize(2, total);
+    Eigen::Index k = 0;
+    for (const PlanePoints& p : planes)
+    {
+        all.src.middleCols(k, p.size()) = p.src;
+        all.dst.middleCols(k, p.size()) = p.dst;
+        k += p.size();
+    }
+    return all;
+}
+
+//! Row-major vectorization h = vec(H^T) of a 3x3 matrix, the paper's convention.
+inline Vector9d vecRowMajor(const Eigen::Matrix3d& H)
+{
+    Vector9d h;
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++)
+            h[3 * r + c] = H(r, c);
+    return h;
+}
+
+inline Eigen::Matrix3d unvecRowMajor(const Vector9d& h)
+{
+    Eigen::Matrix3d H;
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++)
+            H(r, c) = h[3 * r + c];
+    return H;
+}
+
+}}} // namespace cv::multihomography::detail
+
+#endif

@@ -1,0 +1,29 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+#include "precomp.hpp"
+#include "subspace_dlt.hpp"
+
+#include <Eigen/QR>
+
+namespace cv { namespace multihomography { namespace detail {
+
+Matrix94d subspaceBasis(const CoreModel& m)
+{
+    Matrix94d B;
+    B.col(0) = m.u;
+    B.rightCols<3>() = translationBasis(m.t.normalized());
+    Eigen::HouseholderQR<Matrix94d> qr(B);
+    return qr.householderQ() * Matrix94d::Identity();
+}
+
+SubspaceDltResult subspaceConstrainedDlt(const PlanePoints& plane, const Eigen::MatrixXd& U)
+{
+    SubspaceDltResult r;
+    r.null = leastRightSingularVector(dltDesignMatrix(plane) * U);
+    r.h = (U * r.null.x).normalized();
+    return r;
+}
+
+}}} // namespace cv::multihomography::detail

@@ -1,0 +1,26 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+#ifndef OPENCV_MULTIHOMOGRAPHY_SUBSPACE_DLT_HPP
+#define OPENCV_MULTIHOMOGRAPHY_SUBSPACE_DLT_HPP
+
+#include "core_objective.hpp"
+#include "dlt.hpp"
+
+namespace cv { namespace multihomography { namespace detail {
+
+//! Orthonormal basis of the homography subspace span[u, U_t] of a Core solution.
+Matrix94d subspaceBasis(const CoreModel& m);
+
+//! Subspace-constrained DLT (15)-(16): x = least right singular vector of A U, h = U x (unit).
+struct SubspaceDltResult
+{
+    Vector9d h;
+    NullVector null;  //!< of A U, for nullVectorCovariance with the same U
+};
+SubspaceDltResult subspaceConstrainedDlt(const PlanePoints& plane, const Eigen::MatrixXd& U);
+
+}}} // namespace cv::multihomography::detail
+
+#endif

@@ -1,0 +1,178 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+#include "precomp.hpp"
+#include "translation.hpp"
+#include "weighted_low_rank.hpp"
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <numeric>
+
+namespace cv { namespace multihomography { namespace detail {
+
+// Indices (r, s) of l_r l_s in L = (lx^2, ly^2, lz^2, lx ly, lx lz, ly lz).
+static const int kQuadR[6] = {0, 1, 2, 0, 0, 1};
+static const int kQuadS[6] = {0, 1, 2, 1, 2, 2};
+// Cross-product components a_p b_q - a_q b_p in the row order of Appendix A.
+static const int kCrossP[3] = {0, 0, 1};
+static const int kCrossQ[3] = {1, 2, 2};
+
+Eigen::Matrix<double, 3, 6> pairMatrix(const Eigen::Matrix3d& Hi, const Eigen::Matrix3d& Hj)
+{
+    // a_p = sum_r Hi(r, p) l_r, b_q = sum_s Hj(s, q) l_s; the coefficient of l_r l_s in
+    // a_p b_q - a_q b_p, symmetrized over (r, s).
+    Eigen::Matrix<double, 3, 6> M;
+    for (int row = 0; row < 3; row++)
+    {
+        const int p = kCrossP[row], q = kCrossQ[row];
+        for (int col = 0; col < 6; col++)
+        {
+            const int r = kQuadR[col], s = kQuadS[col];
+            double v = Hi(r, p) * Hj(s, q) - Hi(r, q) * Hj(s, p);
+            if (r != s)
+                v += Hi(s, p) * Hj(r, q) - Hi(s, q) * Hj(r, p);
+            M(row, col) = v;
+        }
+    }
+    return M;
+}
+
+std::vector<std::pair<int, int> > selectPairs(const std::vector<Matrix9d>& covariances,
+                                              int maxPlanes)
+{
+    const int n = (int)covariances.size();
+    std::vector<int> planes(n);
+    std::iota(planes.begin(), planes.end(), 0);
+    if (n > maxPlanes)
+    {
+        std::stable_sort(planes.begin(), planes.end(), [&](int a, int b) {
+            return covariances[a].trace() < covariances[b].trace();
+        });
+        planes.resize(maxPlanes);
+        std::sort(planes.begin(), planes.end());
+    }
+    std::vector<std::pair<int, int> > pairs;
+    for (size_t a = 0; a < planes.size(); a++)
+        for (size_t b = a + 1; b < planes.size(); b++)
+            pairs.push_back(std::make_pair(planes[a], planes[b]));
+    return pairs;
+}
+
+void buildM(const std::vector<Vector9d>& h, const std::vector<Matrix9d>& covariances,
+            const std::vector<std::pair<int, int> >& pairs, Eigen::MatrixXd& M,
+            Eigen::MatrixXd& CM)
+{
+    const int P = (int)pairs.size();
+    M.resize(3 * P, 6);
+    // Phi restricted to the planes that occur, one 18 x 9 block per (pair, plane): since M_ij is
+    // bilinear, d vec(M_ij^T) / d h_i[k] = vec(M(e_k, H_j)^T), and likewise for h_j.
+    std::vector<Eigen::Matrix<double, 18, 9> > dMi(P), dMj(P);
+    for (int k = 0; k < P; k++)
+    {
+        const Eigen::Matrix3d Hi = unvecRowMajor(h[pairs[k].first]);
+        const Eigen::Matrix3d Hj = unvecRowMajor(h[pairs[k].second]);
+        M.block<3, 6>(3 * k, 0) = pairMatrix(Hi, Hj);
+        for (int e = 0; e < 9; e++)
+        {
+            const Eigen::Matrix3d E = unvecRowMajor(Vector9d::Unit(e));
+            const Eigen::Matrix<double, 3, 6> Di = pairMatrix(E, Hj), Dj = pairMatrix(Hi, E);
+            for (int row = 0; row < 3; row++)
+            {
+                dMi[k].block<6, 1>(6 * row, e) = Di.row(row).transpose();
+                dMj[k].block<6, 1>(6 * row, e) = Dj.row(row).transpose();
+            }
+        }
+    }
+    // C_zeta = Phi diag(C_i) Phi^T (29): blocks (k, l) collect the planes the pairs share.
+    CM = Eigen::MatrixXd::Zero(18 * P, 18 * P);
+    for (int k = 0; k < P; k++)
+        for (int l = 0; l < P; l++)
+        {
+            Eigen::Matrix<double, 18, 18> block = Eigen::Matrix<double, 18, 18>::Zero();
+            const int pk[2] = {pairs[k].first, pairs[k].second};
+            const int pl[2] = {pairs[l].first, pairs[l].second};
+            const Eigen::Matrix<double, 18, 9>* dk[2] = {&dMi[k], &dMj[k]};
+            const Eigen::Matrix<double, 18, 9>* dl[2] = {&dMi[l], &dMj[l]};
+            for (int a = 0; a < 2; a++)
+                for (int b = 0; b < 2; b++)
+                    if (pk[a] == pl[b])
+                        block += *dk[a] * covariances[pk[a]] * dl[b]->transpose();
+            CM.block<18, 18>(18 * k, 18 * l) = block;
+        }
+}
+
+Eigen::Matrix<double, 3, 9> buildS(const Eigen::Matrix<double, 6, 3>& N)
+{
+    Eigen::Matrix<double, 3, 9> S;
+    for (int i = 0; i < 3; i++)
+    {
+        const Eigen::Matrix<double, 6, 1> n = N.col(i);
+        S.block<3, 3>(0, 3 * i) << n[0], n[3], n[4],
+                                   n[3], n[1], n[5],
+                                   n[4], n[5], n[2];
+    }
+    return S;
+}
+
+TranslationEstimate translationFromHomographies(const std::vector<Vector9d>& h,
+                                                const std::vector<Matrix9d>& covariances,
+                                                bool weighted)
+{
+    CV_Assert(h.size() >= 3 && h.size() == covariances.size());
+    const std::vector<std::pair<int, int> > pairs = selectPairs(covariances);
+    Eigen::MatrixXd M, CM;
+    buildM(h, covariances, pairs, M, CM);
+
+    Eigen::Matrix<double, 6, 3> N;
+    Eigen::VectorXd sv;
+    if (weighted)
+    {
+        const LowRankResult lr = weightedLowRankApproximation(M, CM, 3);
+        N = lr.nullSpace;
+        sv = Eigen::JacobiSVD<Eigen::MatrixXd>(lr.A * lr.B.transpose()).singularValues();
+    }
+    else
+    {
+        Eigen::JacobiSVD<Eigen::MatrixXd> svd(M, Eigen::ComputeFullV);
+        N = svd.matrixV().rightCols(3);
+        sv = svd.singularValues();
+    }
+    Eigen::JacobiSVD<Eigen::Matrix<double, 3, 9> > svdS(buildS(N), Eigen::ComputeFullU);
+    TranslationEstimate out;
+    out.t = svdS.matrixU().col(2);
+    const Eigen::Vector3d sS = svdS.singularValues();
+    // Rank 3 for M (Appendix B) and rank 2 for S (Appendix C) need non-parallel planes.
+    const double tol = 1e-3;
+    out.wellConditioned = sv.size() >= 3 && sv[0] > 0 && sv[2] > tol * sv[0] &&
+                          sS[0] > 0 && sS[1] > tol * sS[0];
+    return out;
+}
+
+bool epipoleFromFundamental(const std::vector<PlanePoints>& planes, Eigen::Vector3d& t)
+{
+    const PlanePoints all = concatenatePlanes(planes);
+    const int total = all.size();
+    if (total < 8)
+        return false;
+    // x'^T F x = 0, f row-major.
+    Eigen::MatrixXd A(total, 9);
+    for (int j = 0; j < total; j++)
+        for (int r = 0; r < 3; r++)
+            A.block<1, 3>(j, 3 * r) = (r < 2 ? all.dst(r, j) : 1.0) *
+                                      all.src.col(j).homogeneous().transpose();
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullV);
+    const Eigen::VectorXd s = svd.singularValues();
+    if (!(s[0] > 0) || s[7] < 1e-8 * s[0])
+        return false;
+    const Vector9d f = svd.matrixV().col(8);
+    const Eigen::Matrix3d F = unvecRowMajor(f);
+    // The left null vector of F is the epipole of view 2; it is also the left null vector of
+    // its rank-2 projection.
+    Eigen::JacobiSVD<Eigen::Matrix3d> svdF(F, Eigen::ComputeFullU);
+    t = svdF.matrixU().col(2);
+    return true;
+}
+
+}}} // namespace cv::multihomography::detail

@@ -1,0 +1,57 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+#ifndef OPENCV_MULTIHOMOGRAPHY_TRANSLATION_HPP
+#define OPENCV_MULTIHOMOGRAPHY_TRANSLATION_HPP
+
+#include "plane_data.hpp"
+#include <Eigen/Core>
+#include <utility>
+
+namespace cv { namespace multihomography { namespace detail {
+
+/** The 3 x 6 block M_ij of Appendix A. For l orthogonal to t, l^T H_i ~ l^T H_j (21), so
+\f$(H_i^T l) \times (H_j^T l) = M_{ij} L = 0\f$ (22) with
+\f$L = (l_x^2, l_y^2, l_z^2, l_x l_y, l_x l_z, l_y l_z)^T\f$. The rows are the cross-product
+components (a_1 b_2 - a_2 b_1, a_1 b_3 - a_3 b_1, a_2 b_3 - a_3 b_2) of a = H_i^T l,
+b = H_j^T l, in the order of Appendix A. M_ij is bilinear in (h_i, h_j). */
+Eigen::Matrix<double, 3, 6> pairMatrix(const Eigen::Matrix3d& Hi, const Eigen::Matrix3d& Hj);
+
+//! Pairs (i, j), i < j, stacked into M (4). All pairs when there are at most `maxPlanes`
+//! homographies; otherwise all pairs of the `maxPlanes` planes with the smallest relative
+//! covariance (trace of C_i): M has 3 C(n,2) rows, so its size is bounded this way.
+std::vector<std::pair<int, int> > selectPairs(const std::vector<Matrix9d>& covariances,
+                                              int maxPlanes = 6);
+
+//! M (4) from the pairs, and the covariance C_zeta = Phi C_eta Phi^T of vec(M^T) (27)-(29)
+//! given the covariances of the homographies (Appendix E).
+void buildM(const std::vector<Vector9d>& h, const std::vector<Matrix9d>& covariances,
+            const std::vector<std::pair<int, int> >& pairs, Eigen::MatrixXd& M,
+            Eigen::MatrixXd& CM);
+
+//! S (5): the three null vectors of M arranged as symmetric 3x3 matrices (6), side by side.
+Eigen::Matrix<double, 3, 9> buildS(const Eigen::Matrix<double, 6, 3>& N);
+
+struct TranslationEstimate
+{
+    Eigen::Vector3d t;     //!< unit norm
+    bool wellConditioned;  //!< rank-3 structure of M and rank-2 structure of S both found
+};
+
+/** t from >= 3 homographies (Sect. 3.2.1): M (4) and its C_M (Appendix E), the null space of
+the C_M-weighted rank-3 approximation of M (Appendix E, bilinear approach), S (5) and its left
+null vector (Appendix C). With `weighted` false, the plain SVD null space of M is used. */
+TranslationEstimate translationFromHomographies(const std::vector<Vector9d>& h,
+                                                const std::vector<Matrix9d>& covariances,
+                                                bool weighted);
+
+/** The epipole in view 2, t ~ e' with e'^T F = 0, from the fundamental matrix F of all
+correspondences by the 8-point algorithm with rank-2 enforcement (points already jointly
+normalized, so this is the normalized 8-point algorithm). Returns false with fewer than 8 points
+or when the 8-point system has more than a one-dimensional null space. */
+bool epipoleFromFundamental(const std::vector<PlanePoints>& planes, Eigen::Vector3d& t);
+
+}}} // namespace cv::multihomography::detail
+
+#endif

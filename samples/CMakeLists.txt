@@ -1,0 +1,6 @@
+file(GLOB MH_SAMPLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/*.cpp)
+foreach(src ${MH_SAMPLE_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE opencv_multihomography ${OpenCV_LIBS})
+endforeach()

@@ -1,0 +1,10 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB MH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(test_multihomography ${MH_TEST_SOURCES})
+target_include_directories(test_multihomography PRIVATE ${MH_MODULE_DIR}/src)
+target_link_libraries(test_multihomography PRIVATE multihomography_objects GTest::gtest_main)
+target_compile_definitions(test_multihomography PRIVATE
+    MH_DATA_DIR="${PROJECT_SOURCE_DIR}/samples/data")
+gtest_discover_tests(test_multihomography DISCOVERY_TIMEOUT 60)
