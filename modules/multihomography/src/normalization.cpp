@@ -67,4 +67,24 @@ Eigen::Matrix3d denormalizeHomography(const Eigen::Matrix3d& Hn, const Eigen::Ma
     return Tp.inverse() * Hn * T;
 }
 
+Frame Frame::pixels()
+{
+    Frame f;
+    f.T.setIdentity();
+    f.Tp.setIdentity();
+    return f;
+}
+
+Matrix9d frameChange(const Frame& from, const Frame& to)
+{
+    // vec_rowmajor(L X R) = (L kron R^T) vec_rowmajor(X)
+    const Eigen::Matrix3d L = to.Tp * from.Tp.inverse();
+    const Eigen::Matrix3d R = from.T * to.T.inverse();
+    Matrix9d K;
+    for (int a = 0; a < 3; a++)
+        for (int b = 0; b < 3; b++)
+            K.block<3, 3>(3 * a, 3 * b) = L(a, b) * R.transpose();
+    return K;
+}
+
 }}} // namespace cv::multihomography::detail

@@ -27,6 +27,19 @@ std::vector<PlanePoints> normalizePlanes(const std::vector<PlanePoints>& planes,
 Eigen::Matrix3d denormalizeHomography(const Eigen::Matrix3d& Hn, const Eigen::Matrix3d& T,
                                       const Eigen::Matrix3d& Tp);
 
+//! The coordinates a homography is expressed in: x_n = T x in view 1, x'_n = T' x' in view 2.
+struct Frame
+{
+    Eigen::Matrix3d T, Tp;
+    double s() const { return T(0, 0); }   //!< scale of view 1 (pixel noise -> frame noise)
+    double sp() const { return Tp(0, 0); } //!< scale of view 2
+    static Frame pixels();
+};
+
+//! K with vec(H_to) = K vec(H_from) for one homography in two frames:
+//! H_to = T'_to T'_from^-1 H_from T_from T_to^-1.
+Matrix9d frameChange(const Frame& from, const Frame& to);
+
 }}} // namespace cv::multihomography::detail
 
 #endif

@@ -35,97 +35,109 @@ RefineHomographiesReport::RefineHomographiesReport()
 namespace multihomography { namespace detail {
 namespace {
 
-// The coordinates a plane is estimated in: x_n = T x, x'_n = T' x'.
-struct Frame
+// One plane's normalized DLT in the plane's own frame, where it is well conditioned (in the
+// joint frame a small plane occupies a corner and its DLT degrades), with its Sampson error.
+struct PlaneDlt
 {
-    Eigen::Matrix3d T, Tp;
-    double s() const { return T(0, 0); }
-    double sp() const { return Tp(0, 0); }
+    Frame frame;
+    PlanePoints points;  // in `frame`
+    DltResult dlt;
+    double sampson;      // pixels^2
+    int dof() const { return 2 * points.size() - 8; }
 };
 
-// A homography and its 9x9 covariance in a plane's frame, unit norm.
-struct NormalizedEstimate
+std::vector<PlaneDlt> perPlaneDlt(const std::vector<PlanePoints>& pixelPlanes)
+{
+    std::vector<PlaneDlt> out(pixelPlanes.size());
+    for (size_t i = 0; i < out.size(); i++)
+    {
+        PlaneDlt& p = out[i];
+        const std::vector<PlanePoints> one(1, pixelPlanes[i]);
+        if (!jointNormalization(one, p.frame.T, p.frame.Tp))
+            checkPlaneDetermined(0, (int)i);
+        p.points = normalizePlanes(one, p.frame.T, p.frame.Tp)[0];
+        p.dlt = estimateDlt(p.points);
+        checkPlaneDetermined(p.dlt.null.conditioning, (int)i);
+        p.sampson = sampsonSum(p.points, unvecRowMajor(p.dlt.h), p.frame.s(), p.frame.sp());
+    }
+    return out;
+}
+
+struct NoiseLevels
+{
+    std::vector<double> sigma;        // reported: sqrt(Sampson / (2p - 8)), pooled when p = 4
+    std::vector<double> weightSigma;  // for the relative weights of (8): never 0
+};
+
+NoiseLevels noiseLevels(const std::vector<PlaneDlt>& planes)
+{
+    double pooledSum = 0;
+    int pooledDof = 0;
+    for (const PlaneDlt& p : planes)
+    {
+        pooledSum += p.sampson;
+        pooledDof += p.dof();
+    }
+    // A plane with exactly 4 points has no redundancy: it gets the pooled estimate of the
+    // others. Without any redundancy the noise is unknown (reported 0, equal weights).
+    const double pooled = pooledDof > 0 ? std::sqrt(pooledSum / pooledDof) : 0.0;
+    NoiseLevels nl;
+    for (const PlaneDlt& p : planes)
+    {
+        const double sigma = p.dof() > 0 ? std::sqrt(p.sampson / p.dof()) : pooled;
+        nl.sigma.push_back(sigma);
+        // Noise-free data give sigma = 0; the minimizers of (8) depend only on the relative
+        // weights, so a floor (and 1 when everything is exact) keeps the weights finite.
+        nl.weightSigma.push_back(pooled > 0 ? std::max(sigma, 1e-6 * pooled) : 1.0);
+    }
+    return nl;
+}
+
+// A unit-norm homography and its first-order covariance, in some frame.
+struct HomographyEstimate
 {
     Vector9d h;
     Matrix9d covariance;
 };
 
-// Per-plane DLT in the planes' frames, with the Sampson errors giving the noise levels.
-struct DltStage
+// The same homography in another frame, renormalized to unit norm, covariance carried along.
+HomographyEstimate inFrame(const HomographyEstimate& e, const Frame& from, const Frame& to)
 {
-    std::vector<DltResult> dlt;
-    std::vector<double> sampson;
-    std::vector<double> sigma;        // reported: sqrt(Sampson / (2p - 8)), pooled when p = 4
-    std::vector<double> weightSigma;  // for the relative weights: never 0
-};
-
-DltStage runDlts(const std::vector<PlanePoints>& planes, const std::vector<Frame>& frames)
-{
-    const size_t n = planes.size();
-    DltStage st;
-    st.dlt.resize(n);
-    st.sampson.resize(n);
-    double pooledSum = 0;
-    int pooledDof = 0;
-    for (size_t i = 0; i < n; i++)
-    {
-        st.dlt[i] = estimateDlt(planes[i]);
-        checkPlaneDetermined(st.dlt[i].null.conditioning, (int)i);
-        st.sampson[i] = sampsonSum(planes[i], unvecRowMajor(st.dlt[i].h), frames[i].s(),
-                                   frames[i].sp());
-        pooledSum += st.sampson[i];
-        pooledDof += 2 * planes[i].size() - 8;
-    }
-    // A plane with exactly 4 points has no redundancy: it gets the pooled estimate of the
-    // others. Without any redundancy the noise is unknown (reported 0, equal weights).
-    const double pooled = pooledDof > 0 ? std::sqrt(pooledSum / pooledDof) : 0.0;
-    st.sigma.resize(n);
-    st.weightSigma.resize(n);
-    for (size_t i = 0; i < n; i++)
-    {
-        const int dof = 2 * planes[i].size() - 8;
-        st.sigma[i] = dof > 0 ? std::sqrt(st.sampson[i] / dof) : pooled;
-        // Noise-free data give sigma = 0; the minimizers of (8) depend only on the relative
-        // weights, so a floor (and 1 when everything is exact) keeps the weights finite.
-        st.weightSigma[i] = pooled > 0 ? std::max(st.sigma[i], 1e-6 * pooled) : 1.0;
-    }
-    return st;
+    const Matrix9d K = frameChange(from, to);
+    const Vector9d g = K * e.h;
+    const double n = g.norm();
+    HomographyEstimate out;
+    out.h = g / n;
+    const Matrix9d J = (Matrix9d::Identity() - out.h * out.h.transpose()) / n;
+    out.covariance = J * K * e.covariance * K.transpose() * J.transpose();
+    return out;
 }
 
-Matrix9d dltCovariance(const PlanePoints& plane, const DltResult& dlt, const Frame& f,
-                       double sigma)
+// The plain DLT of a plane with its covariance (Appendix D), in the plane's frame.
+HomographyEstimate dltEstimate(const PlanePoints& points, const DltResult& dlt, const Frame& f,
+                               double sigma)
 {
-    return nullVectorCovariance(plane, Eigen::MatrixXd::Identity(9, 9), dlt.null, sigma, f.s(),
-                                f.sp());
+    HomographyEstimate e;
+    e.h = dlt.h;
+    e.covariance = nullVectorCovariance(points, Eigen::MatrixXd::Identity(9, 9), dlt.null, sigma,
+                                        f.s(), f.sp());
+    return e;
 }
 
-// Denormalization (14), scaled like findHomography (h33 = 1 unless h33 is tiny, then unit
-// Frobenius norm), with the first-order covariance carried along: vec(T'^-1 Hn T) =
-// (T'^-1 kron T^T) vec(Hn), then the Jacobian of the scaling.
-void denormalize(const NormalizedEstimate& e, const Frame& f, Mat& H, Mat& C)
+// Scaled like findHomography (h33 = 1 unless h33 is tiny, then unit Frobenius norm), with the
+// Jacobian of the scaling applied to the covariance.
+void scaleLikeFindHomography(const HomographyEstimate& e, Mat& H, Mat& C)
 {
-    const Eigen::Matrix3d Tpi = f.Tp.inverse();
-    Matrix9d K;
-    for (int a = 0; a < 3; a++)
-        for (int b = 0; b < 3; b++)
-            K.block<3, 3>(3 * a, 3 * b) = Tpi(a, b) * f.T.transpose();
-    const Vector9d hp = K * e.h;
-    Vector9d out;
-    Matrix9d J;
-    if (std::abs(hp[8]) > 1e-8 * hp.norm())
+    Vector9d out = e.h;
+    Matrix9d J = Matrix9d::Identity();
+    if (std::abs(e.h[8]) > 1e-8)
     {
-        out = hp / hp[8];
-        J = (Matrix9d::Identity() - out * Vector9d::Unit(8).transpose()) / hp[8];
-    }
-    else
-    {
-        const double nrm = hp.norm();
-        out = hp / nrm;
-        J = (Matrix9d::Identity() - out * out.transpose()) / nrm;
+        out = e.h / e.h[8];
+        J = (Matrix9d::Identity() - out * Vector9d::Unit(8).transpose()) / e.h[8];
     }
     const Eigen::Matrix3d Hout = unvecRowMajor(out);
     eigen2cv(Hout, H);
-    const Matrix9d Cout = J * K * e.covariance * K.transpose() * J.transpose();
+    const Matrix9d Cout = J * e.covariance * J.transpose();
     eigen2cv(Cout, C);
 }
 
@@ -153,36 +165,21 @@ double rmsSymmetricTransferError(const std::vector<PlanePoints>& planes,
     return std::sqrt(sum / (double)count);
 }
 
-struct Estimate
-{
-    std::vector<NormalizedEstimate> planes;
-    std::vector<Frame> frames;
-};
+// Every estimator returns its homographies in pixel coordinates.
+typedef std::vector<HomographyEstimate> Estimates;
 
-Estimate estimateDltMethod(const std::vector<PlanePoints>& pixelPlanes,
-                           RefineHomographiesReport& report)
+Estimates estimateDltMethod(const std::vector<PlanePoints>& pixelPlanes,
+                            RefineHomographiesReport& report)
 {
-    const size_t n = pixelPlanes.size();
-    Estimate est;
-    std::vector<PlanePoints> planes(n);
-    est.frames.resize(n);
-    for (size_t i = 0; i < n; i++)
-    {
-        std::vector<PlanePoints> one(1, pixelPlanes[i]);
-        if (!jointNormalization(one, est.frames[i].T, est.frames[i].Tp))
-            checkPlaneDetermined(0, (int)i);
-        planes[i] = normalizePlanes(one, est.frames[i].T, est.frames[i].Tp)[0];
-    }
-    const DltStage st = runDlts(planes, est.frames);
-    est.planes.resize(n);
-    for (size_t i = 0; i < n; i++)
-    {
-        est.planes[i].h = st.dlt[i].h;
-        est.planes[i].covariance = dltCovariance(planes[i], st.dlt[i], est.frames[i],
-                                                 st.sigma[i]);
-    }
-    report.sigmas = st.sigma;
-    return est;
+    const std::vector<PlaneDlt> dlts = perPlaneDlt(pixelPlanes);
+    const NoiseLevels nl = noiseLevels(dlts);
+    report.sigmas = nl.sigma;
+    Estimates out;
+    for (size_t i = 0; i < dlts.size(); i++)
+        out.push_back(inFrame(dltEstimate(dlts[i].points, dlts[i].dlt, dlts[i].frame,
+                                          nl.sigma[i]),
+                              dlts[i].frame, Frame::pixels()));
+    return out;
 }
 
 const char* statusMessage(int status)
@@ -194,6 +191,9 @@ const char* statusMessage(int status)
     if (status & REFINE_HOMOGRAPHIES_ILL_CONDITIONED_M)
         return "the translation from the homographies was ill-conditioned (nearly parallel "
                "planes?)";
+    if (status & REFINE_HOMOGRAPHIES_PLANES_REWEIGHTED)
+        return "some planes were inconsistent with the joint subspace and were down-weighted "
+               "(see planeConsistency)";
     if (status & REFINE_HOMOGRAPHIES_MAX_ITERATIONS)
         return "the solver of (8) reached criteria.maxCount before criteria.epsilon";
     if (status & REFINE_HOMOGRAPHIES_NO_EPIPOLE)
@@ -201,70 +201,17 @@ const char* statusMessage(int status)
     return "ok";
 }
 
-Estimate estimateJointly(const std::vector<PlanePoints>& pixelPlanes,
-                         const RefineHomographiesParams& params,
-                         RefineHomographiesReport& report)
+// Core problem (8) from every available initialization; the lower objective wins.
+CoreSolution solveCore(const std::vector<PlanePoints>& planes, const std::vector<Vector9d>& h,
+                       const std::vector<Matrix9d>& cov, const RefineHomographiesParams& params,
+                       RefineHomographiesReport& report)
 {
-    const int n = (int)pixelPlanes.size();
-    Estimate est;
-    Frame f;
-    if (!jointNormalization(pixelPlanes, f.T, f.Tp))
-        checkPlaneDetermined(0, 0);
-    est.frames.assign(n, f);
-    report.normalization.resize(2);
-    eigen2cv(f.T, report.normalization[0]);
-    eigen2cv(f.Tp, report.normalization[1]);
-    const std::vector<PlanePoints> planes = normalizePlanes(pixelPlanes, f.T, f.Tp);
-
-    // Step 2a: per-plane DLT in the joint frame, covariances and noise levels.
-    const DltStage st = runDlts(planes, est.frames);
-    report.sigmas = st.sigma;
-    std::vector<Vector9d> h(n);
-    std::vector<Matrix9d> cov(n);
-    double separateSampson = 0;
-    for (int i = 0; i < n; i++)
-    {
-        h[i] = st.dlt[i].h;
-        cov[i] = dltCovariance(planes[i], st.dlt[i], f, st.weightSigma[i]);
-        separateSampson += st.sampson[i];
-    }
-
-    const PlanePoints all = concatenatePlanes(planes);
-    DltResult joint;
-    if (singleHomographyExplains(all, n, separateSampson, f.s(), f.sp(), joint))
-    {
-        report.status |= REFINE_HOMOGRAPHIES_SINGLE_HOMOGRAPHY;
-        const double sigma = std::sqrt(sampsonSum(all, unvecRowMajor(joint.h), f.s(), f.sp()) /
-                                       std::max(1, 2 * all.size() - 8));
-        est.planes.assign(n, NormalizedEstimate{joint.h, dltCovariance(all, joint, f, sigma)});
-        return est;
-    }
-
-    if (params.method == REFINE_HOMOGRAPHIES_RANK4)
-    {
-        // Naive rank-4 projection (Shashua & Avidan): SVD of the 9 x n matrix of homographies.
-        Eigen::MatrixXd H(9, n);
-        for (int i = 0; i < n; i++)
-            H.col(i) = h[i];
-        Eigen::JacobiSVD<Eigen::MatrixXd> svd(H, Eigen::ComputeThinU);
-        const Matrix94d U = svd.matrixU().leftCols<4>();
-        const Matrix9d P = U * U.transpose();
-        est.planes.resize(n);
-        for (int i = 0; i < n; i++)
-        {
-            const Vector9d hp = P * h[i];
-            est.planes[i].h = hp.normalized();
-            est.planes[i].covariance = P * dltCovariance(planes[i], st.dlt[i], f, st.sigma[i])
-                                       * P / hp.squaredNorm();
-        }
-        eigen2cv(Eigen::MatrixXd(U), report.subspace);
-        return est;
-    }
-
-    // Steps 2b-2d and the second initialization: the candidate translations.
+    const int n = (int)h.size();
     std::vector<ColumnWeight> w(n);
     for (int i = 0; i < n; i++)
         w[i] = params.weighted ? columnWeight(h[i], cov[i]) : identityWeight();
+
+    // Steps 2b-2d, and the second initialization.
     std::vector<std::pair<int, Eigen::Vector3d> > starts;
     if ((params.initialization & REFINE_HOMOGRAPHIES_INIT_HOMOGRAPHIES) && n >= 3)
     {
@@ -287,7 +234,6 @@ Estimate estimateJointly(const std::vector<PlanePoints>& pixelPlanes,
                                    "determine (expected at least 8 points not all on one "
                                    "plane)");
 
-    // Step 3: the Core problem (8) from each start; the lower objective wins.
     const TermCriteria& c = params.criteria;
     const int maxIt = (c.type & TermCriteria::COUNT) ? c.maxCount : 10000;
     const double eps = (c.type & TermCriteria::EPS) ? c.epsilon : 0.0;
@@ -303,7 +249,7 @@ Estimate estimateJointly(const std::vector<PlanePoints>& pixelPlanes,
             report.objectiveFromHomographies = sol.objective;
         else
             report.objectiveFromEpipole = sol.objective;
-        if (sol.objective < best.objective || !report.initialization)
+        if (sol.objective < best.objective || !std::isfinite(best.objective))
         {
             best = sol;
             report.initialization = start.first;
@@ -313,18 +259,120 @@ Estimate estimateJointly(const std::vector<PlanePoints>& pixelPlanes,
         report.status |= REFINE_HOMOGRAPHIES_MAX_ITERATIONS;
     report.objective = best.objective;
     report.iterations = best.iterations;
+    return best;
+}
 
-    // Step 4: subspace-constrained DLT (15)-(16) of every plane.
-    const Matrix94d U = subspaceBasis(best.model);
-    eigen2cv(Eigen::MatrixXd(U), report.subspace);
-    est.planes.resize(n);
+Estimates estimateJointly(const std::vector<PlanePoints>& pixelPlanes,
+                          const RefineHomographiesParams& params,
+                          RefineHomographiesReport& report)
+{
+    const int n = (int)pixelPlanes.size();
+    // Step 1: the joint frame.
+    Frame f;
+    if (!jointNormalization(pixelPlanes, f.T, f.Tp))
+        checkPlaneDetermined(0, 0);
+    report.normalization.resize(2);
+    eigen2cv(f.T, report.normalization[0]);
+    eigen2cv(f.Tp, report.normalization[1]);
+    const std::vector<PlanePoints> planes = normalizePlanes(pixelPlanes, f.T, f.Tp);
+
+    // Step 2a: normalized DLT of every plane with its covariance, in the joint frame.
+    const std::vector<PlaneDlt> dlts = perPlaneDlt(pixelPlanes);
+    const NoiseLevels nl = noiseLevels(dlts);
+    report.sigmas = nl.sigma;
+    std::vector<Vector9d> h(n);
+    std::vector<Matrix9d> cov(n);
+    double separateSampson = 0;
     for (int i = 0; i < n; i++)
     {
-        const SubspaceDltResult r = subspaceConstrainedDlt(planes[i], U);
-        const Eigen::MatrixXd Cx =
-            nullVectorCovariance(planes[i], U, r.null, st.sigma[i], f.s(), f.sp());
-        est.planes[i].h = r.h;
-        est.planes[i].covariance = U * Cx * U.transpose();
+        const HomographyEstimate e = inFrame(dltEstimate(dlts[i].points, dlts[i].dlt,
+                                                         dlts[i].frame, nl.weightSigma[i]),
+                                             dlts[i].frame, f);
+        h[i] = e.h;
+        cov[i] = e.covariance;
+        separateSampson += dlts[i].sampson;
+    }
+
+    const PlanePoints all = concatenatePlanes(planes);
+    DltResult joint;
+    if (singleHomographyExplains(all, n, separateSampson, f.s(), f.sp(), joint))
+    {
+        report.status |= REFINE_HOMOGRAPHIES_SINGLE_HOMOGRAPHY;
+        const double sigma = std::sqrt(sampsonSum(all, unvecRowMajor(joint.h), f.s(), f.sp()) /
+                                       std::max(1, 2 * all.size() - 8));
+        return Estimates(n, inFrame(dltEstimate(all, joint, f, sigma), f, Frame::pixels()));
+    }
+
+    Estimates out(n);
+    if (params.method == REFINE_HOMOGRAPHIES_RANK4)
+    {
+        // Naive rank-4 projection (Shashua & Avidan): SVD of the 9 x n matrix of homographies.
+        Eigen::MatrixXd H(9, n);
+        for (int i = 0; i < n; i++)
+            H.col(i) = h[i];
+        Eigen::JacobiSVD<Eigen::MatrixXd> svd(H, Eigen::ComputeThinU);
+        const Matrix94d U = svd.matrixU().leftCols<4>();
+        const Matrix9d P = U * U.transpose();
+        eigen2cv(Eigen::MatrixXd(U), report.subspace);
+        for (int i = 0; i < n; i++)
+        {
+            HomographyEstimate e;
+            e.h = P * h[i];
+            e.covariance = P * (cov[i] * (nl.sigma[i] * nl.sigma[i] /
+                                          (nl.weightSigma[i] * nl.weightSigma[i]))) * P;
+            out[i] = inFrame(e, f, Frame::pixels());
+        }
+        return out;
+    }
+
+    // Steps 3 and 4: the Core problem, then the subspace-constrained DLT (15)-(16) of every
+    // plane, solved in the plane's own frame (the basis mapped there) to give h = U x in the
+    // joint frame. The first-order covariance of a small plane far from the joint centroid can
+    // be far too optimistic (its coefficients in the joint frame are barely determined), and
+    // such a plane then drags the subspace. The check: restricted to the subspace, a plane
+    // loses 5 of its 8 degrees of freedom, so its Sampson error should grow by about
+    // sigma_i^2 chi^2_5. A plane above the 0.999 quantile has its covariance inflated by the
+    // excess, and (8) is solved again (at most kRounds times).
+    const int kRounds = 3;
+    const double kExpected = 5.0, kThreshold = chiSquareQuantile(5.0, 3.09);
+    CoreSolution best;
+    Matrix94d U;
+    std::vector<Eigen::MatrixXd> Uown(n);
+    std::vector<SubspaceDltResult> sub(n);
+    report.planeConsistency.assign(n, 0.0);
+    for (int round = 0;; round++)
+    {
+        best = solveCore(planes, h, cov, params, report);
+        U = subspaceBasis(best.model);
+        double worst = 0;
+        for (int i = 0; i < n; i++)
+        {
+            const PlaneDlt& p = dlts[i];
+            Uown[i] = frameChange(f, p.frame) * U;
+            sub[i] = subspaceConstrainedDlt(p.points, Uown[i]);
+            const Vector9d hOwn = Uown[i] * sub[i].null.x;
+            const double excess = sampsonSum(p.points, unvecRowMajor(hOwn), p.frame.s(),
+                                             p.frame.sp()) - p.sampson;
+            report.planeConsistency[i] = excess / (nl.weightSigma[i] * nl.weightSigma[i]);
+            worst = std::max(worst, report.planeConsistency[i]);
+        }
+        if (worst < kThreshold || round == kRounds)
+            break;
+        report.status |= REFINE_HOMOGRAPHIES_PLANES_REWEIGHTED;
+        for (int i = 0; i < n; i++)
+            if (report.planeConsistency[i] > kThreshold)
+                cov[i] *= report.planeConsistency[i] / kExpected;
+    }
+    eigen2cv(Eigen::MatrixXd(U), report.subspace);
+    for (int i = 0; i < n; i++)
+    {
+        const PlaneDlt& p = dlts[i];
+        const Eigen::MatrixXd Cx = nullVectorCovariance(p.points, Uown[i], sub[i].null,
+                                                        nl.sigma[i], p.frame.s(), p.frame.sp());
+        HomographyEstimate e;
+        e.h = U * sub[i].null.x;
+        e.covariance = U * Cx * U.transpose();
+        out[i] = inFrame(e, f, Frame::pixels());
     }
     // The translation in pixels of view 2: t_pixel ~ T'^-1 t, sign fixed by its largest entry.
     Eigen::Vector3d t = (f.Tp.inverse() * best.model.t).normalized();
@@ -333,7 +381,7 @@ Estimate estimateJointly(const std::vector<PlanePoints>& pixelPlanes,
     if (t[big] < 0)
         t = -t;
     eigen2cv(t, report.t);
-    return est;
+    return out;
 }
 
 } // namespace
@@ -351,15 +399,15 @@ double refineHomographies(InputArrayOfArrays srcPoints, InputArrayOfArrays dstPo
     validateParams(params, n);
 
     report = RefineHomographiesReport();
-    const Estimate est = params.method == REFINE_HOMOGRAPHIES_DLT
-                             ? estimateDltMethod(planes, report)
-                             : estimateJointly(planes, params, report);
+    const Estimates est = params.method == REFINE_HOMOGRAPHIES_DLT
+                              ? estimateDltMethod(planes, report)
+                              : estimateJointly(planes, params, report);
     report.message = statusMessage(report.status);
 
     std::vector<Mat> H(n);
     report.covariances.resize(n);
     for (int i = 0; i < n; i++)
-        denormalize(est.planes[i], est.frames[i], H[i], report.covariances[i]);
+        scaleLikeFindHomography(est[i], H[i], report.covariances[i]);
 
     homographies.create(n, 1, CV_64F);
     for (int i = 0; i < n; i++)

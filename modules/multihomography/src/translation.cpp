@@ -121,24 +121,16 @@ TranslationEstimate translationFromHomographies(const std::vector<Vector9d>& h,
                                                 bool weighted)
 {
     CV_Assert(h.size() >= 3 && h.size() == covariances.size());
-    const std::vector<std::pair<int, int> > pairs = selectPairs(covariances);
+    const std::vector<std::pair<int, int> > pairs = selectPairs(covariances, 5);
     Eigen::MatrixXd M, CM;
     buildM(h, covariances, pairs, M, CM);
 
     Eigen::Matrix<double, 6, 3> N;
-    Eigen::VectorXd sv;
     if (weighted)
-    {
-        const LowRankResult lr = weightedLowRankApproximation(M, CM, 3);
-        N = lr.nullSpace;
-        sv = Eigen::JacobiSVD<Eigen::MatrixXd>(lr.A * lr.B.transpose()).singularValues();
-    }
+        N = weightedNullSpace(M, CM, 3).N;
     else
-    {
-        Eigen::JacobiSVD<Eigen::MatrixXd> svd(M, Eigen::ComputeFullV);
-        N = svd.matrixV().rightCols(3);
-        sv = svd.singularValues();
-    }
+        N = Eigen::JacobiSVD<Eigen::MatrixXd>(M, Eigen::ComputeFullV).matrixV().rightCols(3);
+    const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(M).singularValues();
     Eigen::JacobiSVD<Eigen::Matrix<double, 3, 9> > svdS(buildS(N), Eigen::ComputeFullU);
     TranslationEstimate out;
     out.t = svdS.matrixU().col(2);

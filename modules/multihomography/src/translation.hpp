@@ -22,7 +22,7 @@ Eigen::Matrix<double, 3, 6> pairMatrix(const Eigen::Matrix3d& Hi, const Eigen::M
 //! homographies; otherwise all pairs of the `maxPlanes` planes with the smallest relative
 //! covariance (trace of C_i): M has 3 C(n,2) rows, so its size is bounded this way.
 std::vector<std::pair<int, int> > selectPairs(const std::vector<Matrix9d>& covariances,
-                                              int maxPlanes = 6);
+                                              int maxPlanes);
 
 //! M (4) from the pairs, and the covariance C_zeta = Phi C_eta Phi^T of vec(M^T) (27)-(29)
 //! given the covariances of the homographies (Appendix E).

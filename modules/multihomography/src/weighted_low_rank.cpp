@@ -5,91 +5,105 @@
 #include "precomp.hpp"
 #include "weighted_low_rank.hpp"
 
-#include <Eigen/SVD>
 #include <Eigen/Cholesky>
+#include <Eigen/QR>
+#include <Eigen/SVD>
 
 namespace cv { namespace multihomography { namespace detail {
 
-// Row-major vectorization of an m x c matrix.
-static Eigen::VectorXd vecRows(const Eigen::MatrixXd& X)
+namespace {
+
+struct NullSpaceProblem
 {
-    Eigen::VectorXd y(X.size());
-    for (Eigen::Index r = 0; r < X.rows(); r++)
-        y.segment(r * X.cols(), X.cols()) = X.row(r).transpose();
-    return y;
-}
+    const Eigen::MatrixXd& Y;
+    Eigen::MatrixXd C;  // regularized
+    Eigen::MatrixXd N0, N0perp;
 
-static double weightedCost(const Eigen::VectorXd& y, const Eigen::MatrixXd& W,
-                           const Eigen::MatrixXd& A, const Eigen::MatrixXd& B)
+    Eigen::MatrixXd basis(const Eigen::VectorXd& delta) const
+    {
+        const Eigen::Index k = N0.cols(), q = N0perp.cols();
+        const Eigen::MatrixXd D = Eigen::Map<const Eigen::MatrixXd>(delta.data(), q, k);
+        Eigen::HouseholderQR<Eigen::MatrixXd> qr(N0 + N0perp * D);
+        return qr.householderQ() * Eigen::MatrixXd::Identity(N0.rows(), k);
+    }
+
+    // Whitened residual L^-1 r with L L^T = G_N C G_N^T, so that |e|^2 is the cost.
+    Eigen::VectorXd residual(const Eigen::MatrixXd& N) const
+    {
+        const Eigen::Index m = Y.rows(), c = Y.cols(), k = N.cols();
+        const Eigen::MatrixXd YN = Y * N;
+        Eigen::VectorXd r(m * k);
+        for (Eigen::Index i = 0; i < m; i++)
+            r.segment(i * k, k) = YN.row(i).transpose();
+        Eigen::MatrixXd S(m * k, m * k);
+        for (Eigen::Index a = 0; a < m; a++)
+            for (Eigen::Index b = 0; b <= a; b++)
+            {
+                const Eigen::MatrixXd blk = N.transpose() * C.block(a * c, b * c, c, c) * N;
+                S.block(a * k, b * k, k, k) = blk;
+                S.block(b * k, a * k, k, k) = blk.transpose();
+            }
+        return S.llt().matrixL().solve(r);
+    }
+};
+
+} // namespace
+
+WeightedNullSpace weightedNullSpace(const Eigen::MatrixXd& Y, const Eigen::MatrixXd& C, int k,
+                                    int maxIterations)
 {
-    const Eigen::VectorXd e = y - vecRows(A * B.transpose());
-    return e.dot(W * e);
-}
+    const Eigen::Index m = Y.rows(), c = Y.cols();
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(Y, Eigen::ComputeFullV);
+    NullSpaceProblem pb{Y, C, svd.matrixV().rightCols(k), svd.matrixV().leftCols(c - k)};
+    pb.C.diagonal().array() += 1e-6 * std::max(C.trace(), 1e-300) / double(m * c);
 
-// Solves min_z (y - K z)^T W (y - K z).
-static Eigen::VectorXd weightedLeastSquares(const Eigen::MatrixXd& K, const Eigen::MatrixXd& W,
-                                            const Eigen::VectorXd& y)
-{
-    const Eigen::MatrixXd KtW = K.transpose() * W;
-    Eigen::MatrixXd N = KtW * K;
-    N.diagonal().array() += 1e-14 * std::max(N.diagonal().maxCoeff(), 1e-300);
-    return N.ldlt().solve(KtW * y);
-}
-
-LowRankResult weightedLowRankApproximation(const Eigen::MatrixXd& Y, const Eigen::MatrixXd& C,
-                                           int rank, int maxIterations)
-{
-    const Eigen::Index m = Y.rows(), c = Y.cols(), r = rank;
-    const Eigen::VectorXd y = vecRows(Y);
-
-    Eigen::MatrixXd Creg = C;
-    const double eps = 1e-6 * std::max(C.trace(), 1e-300) / double(m * c);
-    Creg.diagonal().array() += eps;
-    const Eigen::MatrixXd W = Creg.ldlt().solve(Eigen::MatrixXd::Identity(m * c, m * c));
-
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(Y, Eigen::ComputeThinU | Eigen::ComputeFullV);
-    LowRankResult out;
-    out.B = svd.matrixV().leftCols(r);
-    out.A = Y * out.B;
-    out.cost = weightedCost(y, W, out.A, out.B);
+    const Eigen::Index np = (c - k) * k;
+    Eigen::VectorXd delta = Eigen::VectorXd::Zero(np);
+    Eigen::VectorXd e = pb.residual(pb.N0);
+    WeightedNullSpace out;
+    out.svdCost = out.cost = e.squaredNorm();
     out.iterations = 0;
-
-    Eigen::MatrixXd K;
+    double lambda = 1e-3;
+    Eigen::MatrixXd J(e.size(), np);
     for (int it = 0; it < maxIterations; it++)
     {
-        // A-step: vec(A B^T) = (I_m kron B) vec(A^T)
-        K = Eigen::MatrixXd::Zero(m * c, m * r);
-        for (Eigen::Index i = 0; i < m; i++)
-            K.block(i * c, i * r, c, r) = out.B;
-        const Eigen::VectorXd a = weightedLeastSquares(K, W, y);
-        for (Eigen::Index i = 0; i < m; i++)
-            out.A.row(i) = a.segment(i * r, r).transpose();
-
-        // B-step: vec(A B^T)[i c + j] = sum_k A(i, k) B(j, k), unknowns ordered k c + j
-        K = Eigen::MatrixXd::Zero(m * c, c * r);
-        for (Eigen::Index i = 0; i < m; i++)
-            for (Eigen::Index j = 0; j < c; j++)
-                for (Eigen::Index k = 0; k < r; k++)
-                    K(i * c + j, k * c + j) = out.A(i, k);
-        const Eigen::VectorXd b = weightedLeastSquares(K, W, y);
-        for (Eigen::Index k = 0; k < r; k++)
-            out.B.col(k) = b.segment(k * c, c);
-
-        // Keep the factors balanced: B orthonormal, the scale in A.
-        Eigen::HouseholderQR<Eigen::MatrixXd> qr(out.B);
-        const Eigen::MatrixXd Q = qr.householderQ() * Eigen::MatrixXd::Identity(c, r);
-        out.A = out.A * (out.B.transpose() * Q);
-        out.B = Q;
-
-        const double cost = weightedCost(y, W, out.A, out.B);
-        out.iterations = it + 1;
-        const double change = out.cost - cost;
-        out.cost = cost;
-        if (std::abs(change) <= 1e-12 * std::max(cost, 1e-300))
+        const Eigen::MatrixXd N = pb.basis(delta);
+        for (Eigen::Index p = 0; p < np; p++)
+        {
+            Eigen::VectorXd d = delta;
+            const double step = 1e-7 * std::max(1.0, std::abs(delta[p]));
+            d[p] += step;
+            J.col(p) = (pb.residual(pb.basis(d)) - e) / step;
+        }
+        const Eigen::MatrixXd JtJ = J.transpose() * J;
+        const Eigen::VectorXd g = J.transpose() * e;
+        bool improved = false;
+        while (!improved && lambda < 1e10)
+        {
+            Eigen::MatrixXd A = JtJ;
+            A.diagonal() += lambda * (JtJ.diagonal().array() + 1e-12).matrix();
+            const Eigen::VectorXd candidate = delta - A.ldlt().solve(g);
+            const Eigen::VectorXd ec = pb.residual(pb.basis(candidate));
+            if (ec.squaredNorm() < out.cost)
+            {
+                const double change = out.cost - ec.squaredNorm();
+                delta = candidate;
+                e = ec;
+                out.cost = e.squaredNorm();
+                lambda = std::max(lambda * 0.1, 1e-12);
+                improved = true;
+                if (change < 1e-10 * out.cost)
+                    it = maxIterations;
+            }
+            else
+                lambda *= 10;
+        }
+        out.iterations++;
+        if (!improved)
             break;
+        (void)N;
     }
-    Eigen::JacobiSVD<Eigen::MatrixXd> svdB(out.B, Eigen::ComputeFullU);
-    out.nullSpace = svdB.matrixU().rightCols(c - r);
+    out.N = pb.basis(delta);
     return out;
 }
 

@@ -9,25 +9,25 @@
 
 namespace cv { namespace multihomography { namespace detail {
 
-struct LowRankResult
+struct WeightedNullSpace
 {
-    Eigen::MatrixXd A;          //!< m x r
-    Eigen::MatrixXd B;          //!< c x r, X = A B^T
-    Eigen::MatrixXd nullSpace;  //!< c x (c - r) orthonormal basis of the right null space of X
-    double cost;                //!< weighted residual at the solution
+    Eigen::MatrixXd N;  //!< c x k, orthonormal
+    double cost;        //!< the weighted distance of Y to the nearest X with X N = 0
+    double svdCost;     //!< the same distance for the plain SVD null space (the start)
     int iterations;
 };
 
-/** Covariance-weighted rank-r approximation of an m x c matrix Y by the bilinear approach
-(alternating least squares over the factors of X = A B^T, Chen & Suter 2007):
-\f[ \min_{A, B} (y - vec(A B^T))^T W (y - vec(A B^T)), \quad y = vec(Y^T) , \f]
-with \f$W = (C + \epsilon I)^{-1}\f$, C the (possibly singular) covariance of y. The
-regularization \f$\epsilon = 10^{-6} tr(C) / (m c)\f$ keeps the directions in which y carries no
-noise (singular directions of C) pinned to their measured values instead of leaving them free.
-Starts from the truncated SVD; each half-step decreases the cost, stopping when its relative
-change is below 1e-12 or after maxIterations. */
-LowRankResult weightedLowRankApproximation(const Eigen::MatrixXd& Y, const Eigen::MatrixXd& C,
-                                           int rank, int maxIterations = 200);
+/** Right null space (dimension k) of the C-weighted rank-(c - k) approximation of an m x c
+matrix Y, by the approach of Manton, Mahony and Hua (2003) on the Grassmann manifold. With
+y = vec(Y^T) of covariance C and \f$G_N = I_m \otimes N^T\f$ (so that X N = 0 is G_N x = 0),
+\f[ \min_{X:\, X N = 0} (y - x)^T C^{-1} (y - x) = r^T (G_N C G_N^T)^{-1} r,
+    \qquad r = vec((Y N)^T), \f]
+a function of N alone, minimized by Levenberg-Marquardt over N = orth(N_0 + N_0^\perp \Delta)
+(k (c - k) parameters, numerical Jacobian), starting from the SVD null space. A singular C is
+regularized as \f$C + 10^{-6}\, tr(C)/(mc)\, I\f$: directions in which y carries no noise stay
+pinned to their measured values instead of becoming free. */
+WeightedNullSpace weightedNullSpace(const Eigen::MatrixXd& Y, const Eigen::MatrixXd& C, int k,
+                                    int maxIterations = 50);
 
 }}} // namespace cv::multihomography::detail
 

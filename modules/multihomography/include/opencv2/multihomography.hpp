@@ -1,0 +1,240 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+#ifndef OPENCV_MULTIHOMOGRAPHY_HPP
+#define OPENCV_MULTIHOMOGRAPHY_HPP
+
+#include <opencv2/core.hpp>
+#include "opencv2/multihomography/synthetic.hpp"
+
+/**
+@defgroup multihomography Joint refinement of the homographies of several planes over two views
+
+Several planes seen in the same two views share one camera motion. In the canonical form of
+@cite ChenSuter2009, with the first camera \f$P = [I|0]\f$ and the second \f$P' = [R|t]\f$
+(\f$R\f$ a general invertible matrix in the uncalibrated case), the plane
+\f$\pi_i = (-v_i^T, 1)^T\f$ induces the homography
+
+\f[ \mathcal{H}_i \sim R + t\, v_i^T , \qquad x' \sim \mathcal{H}_i\, x . \f]
+
+Stacking the row-major vectorizations \f$h_i = vec(\mathcal{H}_i^T)\f$ as the columns of the
+\f$9 \times n\f$ matrix \f$\mathbf{H}\f$ gives \f$\mathbf{H} = u\, d^T + f^{-1}(t\, v^T)\f$:
+a rank-one part \f$u d^T\f$ (\f$u \propto vec(R^T)\f$, \f$d\f$ the unknown per-plane scales)
+plus a part that, rearranged by \f$f\f$ into a \f$3 \times 3n\f$ matrix, is the rank-one
+\f$t\,[v_1^T \dots v_n^T]\f$. The homographies therefore lie in the 4-dimensional subspace
+\f$[u, U_t]\f$, \f$U_t = t \otimes I_3\f$, which can be estimated from as few as three planes
+(or two, through the epipole). The joint estimator minimizes the covariance-weighted objective
+
+\f[ \| \mathbf{H} - u\, d^T - f^{-1}(t\, v^T) \|_{C} \tag{8} \f]
+
+over \f$u, d, t, v\f$, where \f$\mathbf{H}\f$ holds the normalized DLT homographies and
+\f$C\f$ their first-order covariances, and then re-estimates each homography by a DLT
+constrained to the subspace.
+
+@{
+*/
+
+namespace cv {
+
+//! Estimators of cv::refineHomographies.
+enum RefineHomographiesMethod
+{
+    //! Independent normalized DLT of every plane (each plane normalized on its own, as
+    //! findHomography with method 0 does): the baseline of @cite ChenSuter2009.
+    REFINE_HOMOGRAPHIES_DLT = 0,
+    //! Naive rank-4 projection of the DLT homographies by an SVD @cite ShashuaAvidan1996;
+    //! needs at least 5 planes.
+    REFINE_HOMOGRAPHIES_RANK4 = 1,
+    //! The joint estimator of @cite ChenSuter2009 (Sect. 4.2): covariance-weighted rank-one
+    //! decomposition, then a subspace-constrained DLT per plane. The default.
+    REFINE_HOMOGRAPHIES_SUBSPACE = 2
+    // Value 3 is reserved for bundle adjustment.
+};
+
+//! Initial translations tried by the SUBSPACE estimator (bit flags).
+enum RefineHomographiesInitialization
+{
+    //! \f$t\f$ from the homographies: null space of \f$M\f$ (Appendix A) by a \f$C_M\f$-weighted
+    //! rank-3 approximation, then the left null vector of \f$S\f$ (5); needs \f$n \ge 3\f$.
+    REFINE_HOMOGRAPHIES_INIT_HOMOGRAPHIES = 1,
+    //! \f$t\f$ as the epipole in the second view: the left null vector of the fundamental
+    //! matrix estimated from all points by the normalized 8-point algorithm.
+    REFINE_HOMOGRAPHIES_INIT_EPIPOLE = 2,
+    //! Run both and keep the result with the lower objective (8) (the default).
+    REFINE_HOMOGRAPHIES_INIT_BOTH = 3
+};
+
+//! Solvers of objective (8).
+enum RefineHomographiesSolver
+{
+    //! Joint Levenberg-Marquardt over \f$(u, d, t, v)\f$ with the gauge fixed (the default).
+    REFINE_HOMOGRAPHIES_SOLVER_LM = 0,
+    //! The paper's Core algorithm: the alternation \f$t \to v \to u \to d\f$ of (9).
+    REFINE_HOMOGRAPHIES_SOLVER_ALTERNATION = 1
+};
+
+//! What the estimator found out about the geometry (bit flags of RefineHomographiesReport::status).
+enum RefineHomographiesStatus
+{
+    REFINE_HOMOGRAPHIES_OK = 0,
+    //! All planes are explained by one homography within the noise (pure rotation, or all
+    //! points on one plane): \f$t\f$ is undefined. Every plane receives the joint homography
+    //! estimated from all points.
+    REFINE_HOMOGRAPHIES_SINGLE_HOMOGRAPHY = 1,
+    //! The translation from the homographies was ill-conditioned (e.g. nearly parallel planes):
+    //! the rank-3 structure of \f$M\f$ was not found and the epipole initialization was used.
+    REFINE_HOMOGRAPHIES_ILL_CONDITIONED_M = 2,
+    //! The fundamental matrix could not be estimated (fewer than 8 points, or degenerate).
+    REFINE_HOMOGRAPHIES_NO_EPIPOLE = 4,
+    //! The solver of (8) stopped at criteria.maxCount before meeting criteria.epsilon.
+    REFINE_HOMOGRAPHIES_MAX_ITERATIONS = 8,
+    //! Some planes fitted the joint subspace much worse than their noise allows (see
+    //! RefineHomographiesReport::planeConsistency); their covariances were inflated by the excess
+    //! and (8) solved again.
+    REFINE_HOMOGRAPHIES_PLANES_REWEIGHTED = 16
+};
+
+/** @brief Parameters of cv::refineHomographies.
+
+@sa refineHomographies
+*/
+struct CV_EXPORTS_W_SIMPLE RefineHomographiesParams
+{
+    CV_WRAP RefineHomographiesParams();
+
+    //! One of cv::RefineHomographiesMethod; REFINE_HOMOGRAPHIES_SUBSPACE by default.
+    CV_PROP_RW int method;
+    //! Termination of the solver of (8): stop when the absolute change of the objective is below
+    //! criteria.epsilon (1e-10, as in @cite ChenSuter2009) or after criteria.maxCount
+    //! iterations (10000; the alternation may need thousands, the LM solver a few dozen).
+    CV_PROP_RW TermCriteria criteria;
+    //! Weight (8) by the first-order covariances of the DLT homographies (true, the default) or
+    //! use the plain Frobenius norm of the unit-norm homographies (false).
+    CV_PROP_RW bool weighted;
+    //! Bit set of cv::RefineHomographiesInitialization; REFINE_HOMOGRAPHIES_INIT_BOTH by default.
+    CV_PROP_RW int initialization;
+    //! One of cv::RefineHomographiesSolver; REFINE_HOMOGRAPHIES_SOLVER_LM by default.
+    CV_PROP_RW int solver;
+    //! Symmetric transfer error (pixels) below which a point is an inlier of the initial
+    //! homography of its plane; used only when initial homographies are given without masks.
+    //! 3 by default.
+    CV_PROP_RW double inlierThreshold;
+};
+
+/** @brief What cv::refineHomographies found, besides the homographies.
+
+All quantities are in pixel coordinates (x right, y down) of the input, except
+the subspace basis, which lives in the jointly normalized coordinates in which the estimator works
+(see `normalization`).
+*/
+struct CV_EXPORTS_W_SIMPLE RefineHomographiesReport
+{
+    CV_WRAP RefineHomographiesReport();
+
+    //! Translation / epipole in the second view, 3x1 CV_64F, unit norm; empty for the DLT method
+    //! and when the status has REFINE_HOMOGRAPHIES_SINGLE_HOMOGRAPHY.
+    CV_PROP_RW Mat t;
+    //! Orthonormal 9x4 CV_64F basis of the homography subspace \f$[u, U_t]\f$ in normalized
+    //! coordinates (rank-4 basis for RANK4; empty for DLT).
+    CV_PROP_RW Mat subspace;
+    //! The 3x3 CV_64F normalizations (T of view 1, then T' of view 2) in which `subspace` lives:
+    //! \f$\tilde{\mathcal{H}} = T' \mathcal{H} T^{-1}\f$.
+    CV_PROP_RW std::vector<Mat> normalization;
+    //! Objective (8) at the solution (covariance-weighted, so about chi-square distributed with
+    //! \f$5n - 7\f$ degrees of freedom when the model holds); 0 for DLT and RANK4.
+    CV_PROP_RW double objective;
+    //! Iterations of the solver of (8) for the winning initialization.
+    CV_PROP_RW int iterations;
+    //! The initialization that won: REFINE_HOMOGRAPHIES_INIT_HOMOGRAPHIES or
+    //! REFINE_HOMOGRAPHIES_INIT_EPIPOLE; 0 when none ran.
+    CV_PROP_RW int initialization;
+    //! Objective (8) reached from each initialization (-1 when that one did not run).
+    CV_PROP_RW double objectiveFromHomographies;
+    CV_PROP_RW double objectiveFromEpipole;
+    //! Per-plane noise estimate \f$\hat\sigma_i\f$ (pixels) from the DLT residuals: the Sampson
+    //! error of the plane's DLT homography over \f$2 p_i - 8\f$ degrees of freedom.
+    CV_PROP_RW std::vector<double> sigmas;
+    //! Per-plane 9x9 CV_64F first-order covariance of the returned homography (row-major
+    //! vectorization, scaled as returned, h33 = 1), given the estimated subspace.
+    CV_PROP_RW std::vector<Mat> covariances;
+    //! Per plane, how much the subspace costs it: the increase of its Sampson error from its
+    //! own DLT to the subspace-constrained homography, over \f$\hat\sigma_i^2\f$. About
+    //! \f$\chi^2_5\f$ (mean 5) when the shared-motion model holds; much larger values mean the
+    //! plane does not share the motion of the others (or is mislabelled). Empty for DLT and RANK4.
+    CV_PROP_RW std::vector<double> planeConsistency;
+    //! Bit set of cv::RefineHomographiesStatus.
+    CV_PROP_RW int status;
+    //! Human-readable description of `status`.
+    CV_PROP_RW String message;
+};
+
+/** @brief Jointly refines the homographies of several planes seen in the same two views.
+
+@param srcPoints One point set per plane in the first view: for each plane an Nx2 or Nx1x2
+CV_32F/CV_64F Mat, or a std::vector<Point2f> / std::vector<Point2d>, N >= 4.
+@param dstPoints The corresponding points in the second view, same layout and counts.
+@param homographies Output: one 3x3 CV_64F homography per plane, \f$x' \sim \mathcal{H}_i x\f$
+(srcPoints to dstPoints, as findHomography), scaled so that \f$h_{33} = 1\f$ when
+\f$|h_{33}|\f$ is not tiny, else to unit Frobenius norm.
+@param params Method and options, see RefineHomographiesParams.
+@return The RMS symmetric transfer error (pixels) of the result over all input (inlier) points:
+\f[ \sqrt{\frac{\sum_i\sum_j d(x'_j, \mathcal{H}_i x_j)^2 + d(x_j, \mathcal{H}_i^{-1} x'_j)^2}
+{2 \sum_i p_i}} . \f]
+
+The SUBSPACE method (the default) follows Sect. 4.2 of @cite ChenSuter2009:
+1. joint normalization \f$T, T'\f$ of all planes' points (13);
+2. normalized DLT of every plane (11)-(12), its first-order covariance and noise level
+   @cite ChenSuter2008;
+3. the translation \f$t\f$ from the homographies (Sect. 3.2.1) and/or from the fundamental matrix;
+4. minimization of (8) from each initialization, keeping the lower objective;
+5. DLT of every plane constrained to the subspace \f$[u, U_t]\f$ (15)-(16), denormalization (14).
+
+Two planes are supported through the epipole initialization alone; the DLT method works for any
+number of planes, RANK4 needs at least 5.
+
+@note Invalid input (unequal numbers of point sets, fewer than 4 points in a plane, NaN/Inf
+coordinates, degenerate point sets, wrong types or shapes, an unknown method) raises
+cv::Exception naming the argument. When all planes are consistent with a single homography (pure
+rotation), the translation is undefined: every plane receives the joint homography and the
+report's status says so.
+
+@sa findHomography, refineHomographiesWithReport
+*/
+CV_EXPORTS_W double refineHomographies(InputArrayOfArrays srcPoints, InputArrayOfArrays dstPoints,
+                                       OutputArrayOfArrays homographies,
+                                       const RefineHomographiesParams& params =
+                                           RefineHomographiesParams());
+
+/** @brief Jointly refines homographies, with inlier selection and a report of the estimate.
+
+@param srcPoints see refineHomographies.
+@param dstPoints see refineHomographies.
+@param homographies see refineHomographies.
+@param report Output: translation, subspace, objective (8), iterations, winning
+initialization, per-plane \f$\hat\sigma_i\f$ and covariances, status.
+@param params see RefineHomographiesParams.
+@param masks Optional per-plane inlier masks (Nx1 or 1xN CV_8U, nonzero = inlier), e.g. the masks
+of findHomography(..., RANSAC). Outliers are ignored everywhere, including in the returned error.
+@param initialHomographies Optional per-plane 3x3 homographies (e.g. from findHomography with
+RANSAC). When given without masks, the inliers of each plane are its points whose symmetric
+transfer error under the initial homography is below params.inlierThreshold. The estimate itself
+always starts from the DLT of the inliers, which the first-order covariances refer to.
+
+Each plane must keep at least 4 inliers.
+
+@sa refineHomographies, findHomography
+*/
+CV_EXPORTS_AS(refineHomographiesWithReport)
+double refineHomographies(InputArrayOfArrays srcPoints, InputArrayOfArrays dstPoints,
+                          OutputArrayOfArrays homographies,
+                          CV_OUT RefineHomographiesReport& report,
+                          const RefineHomographiesParams& params = RefineHomographiesParams(),
+                          InputArrayOfArrays masks = noArray(),
+                          InputArrayOfArrays initialHomographies = noArray());
+
+} // namespace cv
+
+//! @}
+
+#endif // OPENCV_MULTIHOMOGRAPHY_HPP
