@@ -14,21 +14,36 @@ double chiSquareQuantile(double dof, double z)
     return dof * c * c * c;
 }
 
-bool singleHomographyExplains(const PlanePoints& all, int n, double separateSampson,
-                              double s, double sp, DltResult& joint)
+bool singleHomographyExplains(const std::vector<PlanePoints>& planes,
+                              const std::vector<double>& separateSampson,
+                              const std::vector<double>& sigmas, double s, double sp,
+                              DltResult& joint)
 {
-    joint = estimateDlt(all);
-    const int total = all.size();
-    const double single = sampsonSum(all, unvecRowMajor(joint.h), s, sp);
-    const int dof = 2 * total - 8 * n;
-    // Rounding level of a Sampson error in pixels^2: coordinates are O(1) after normalization.
-    const double rounding = 1e-20 * total / (s * s);
-    if (dof <= 0)
-        return single <= rounding;
-    const double sigma2 = separateSampson / dof;
-    if (!(sigma2 > rounding / total))
-        return single <= rounding;
-    return (single - separateSampson) / sigma2 < chiSquareQuantile(8.0 * (n - 1), 3.09);
+    const int n = (int)planes.size();
+    joint = estimateDlt(concatenatePlanes(planes));
+    const Eigen::Matrix3d H = unvecRowMajor(joint.h);
+    double statistic = 0, single = 0;
+    bool exact = true;
+    for (int i = 0; i < n; i++)
+    {
+        const double si = sampsonSum(planes[i], H, s, sp);
+        single += si;
+        if (sigmas[i] > 0)
+        {
+            exact = false;
+            statistic += (si - separateSampson[i]) / (sigmas[i] * sigmas[i]);
+        }
+    }
+    if (exact)
+    {
+        // Rounding level of a Sampson error in pixels^2: coordinates are O(1) after
+        // normalization.
+        int total = 0;
+        for (const PlanePoints& p : planes)
+            total += p.size();
+        return single <= 1e-20 * total / (s * s);
+    }
+    return statistic < chiSquareQuantile(8.0 * (n - 1), 3.09);
 }
 
 }}} // namespace cv::multihomography::detail

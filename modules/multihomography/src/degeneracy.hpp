@@ -14,15 +14,18 @@ namespace cv { namespace multihomography { namespace detail {
 double chiSquareQuantile(double dof, double z);
 
 /** Whether all planes are explained by one homography within the noise (pure rotation, or one
-physical plane): a likelihood-ratio test on the Sampson errors. With \f$S_1\f$ the Sampson error
-of the single DLT homography of all points, \f$S_n = \sum_i S_i\f$ that of the per-plane DLT
-homographies and \f$\hat\sigma^2 = S_n / (2N - 8n)\f$, under the single-homography hypothesis
-\f$(S_1 - S_n)/\hat\sigma^2\f$ is approximately \f$\chi^2_{8(n-1)}\f$; the hypothesis is kept
-when it is below the 0.999 quantile. Noise-free data (\f$S_n = 0\f$) are single when \f$S_1\f$
-vanishes to rounding. `all` holds every plane's points (concatenatePlanes); `joint` receives
-the DLT of all of them. */
-bool singleHomographyExplains(const PlanePoints& all, int numPlanes, double separateSampson,
-                              double s, double sp, DltResult& joint);
+physical plane): a likelihood-ratio test on the Sampson errors. With \f$S_{1,i}\f$ the Sampson
+error on plane i of the single DLT homography of all points, \f$S_i\f$ that of plane i's own
+DLT homography and \f$\hat\sigma_i^2\f$ its noise level, under the single-homography hypothesis
+\f$\sum_i (S_{1,i} - S_i)/\hat\sigma_i^2\f$ is approximately \f$\chi^2_{8(n-1)}\f$; the
+hypothesis is kept when it is below the 0.999 quantile. Per-plane noise levels keep one noisy
+plane from hiding the disagreement of the others. Noise-free data (all \f$S_i = 0\f$) are single
+when \f$S_{1,i}\f$ vanishes to rounding. `planes` are in the joint frame (scales s, s');
+`joint` receives the DLT of all points. */
+bool singleHomographyExplains(const std::vector<PlanePoints>& planes,
+                              const std::vector<double>& separateSampson,
+                              const std::vector<double>& sigmas, double s, double sp,
+                              DltResult& joint);
 
 }}} // namespace cv::multihomography::detail
 

@@ -5,6 +5,7 @@
 #include "precomp.hpp"
 #include "dlt.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
 namespace cv { namespace multihomography { namespace detail {
@@ -111,6 +112,40 @@ double sampsonSum(const PlanePoints& plane, const Eigen::Matrix3d& H, double s, 
             sum += r.dot(C.inverse() * r);
     }
     return sum;
+}
+
+Vector9d sampsonRefinedHomography(const PlanePoints& plane, const Vector9d& h0, double s,
+                                  double sp, double& sampson, int iterations)
+{
+    const Eigen::Vector4d pi(s * s, s * s, sp * sp, sp * sp);
+    Vector9d h = h0.normalized();
+    sampson = sampsonSum(plane, unvecRowMajor(h), s, sp);
+    for (int it = 0; it < iterations; it++)
+    {
+        const Eigen::Matrix3d H = unvecRowMajor(h);
+        Matrix9d N = Matrix9d::Zero();
+        for (int j = 0; j < plane.size(); j++)
+        {
+            const Eigen::Matrix<double, 2, 9> A =
+                dltRows(plane.src.col(j), plane.dst.col(j)).topRows<2>();
+            const Eigen::Matrix<double, 2, 4> G =
+                dltResidualJacobian(H, plane.src.col(j), plane.dst.col(j)).topRows<2>();
+            const Eigen::Matrix2d C = G * pi.asDiagonal() * G.transpose();
+            if (C.determinant() > 0)
+                N.noalias() += A.transpose() * C.inverse() * A;
+        }
+        Eigen::SelfAdjointEigenSolver<Matrix9d> eig(N);
+        const Vector9d next = eig.eigenvectors().col(0);
+        const double cost = sampsonSum(plane, unvecRowMajor(next), s, sp);
+        if (!(cost < sampson))
+            break;
+        const bool done = sampson - cost < 1e-12 * sampson;
+        h = next;
+        sampson = cost;
+        if (done)
+            break;
+    }
+    return h;
 }
 
 }}} // namespace cv::multihomography::detail

@@ -56,6 +56,15 @@ Eigen::MatrixXd nullVectorCovariance(const PlanePoints& plane, const Eigen::Matr
 DLT estimate (first order), which gives the noise estimate of planeSigma. */
 double sampsonSum(const PlanePoints& plane, const Eigen::Matrix3d& H, double s, double sp);
 
+/** The homography minimizing the Sampson error of the plane (approximately: iteratively
+reweighted DLT, each iteration the least eigenvector of \f$\sum_j A_j^T C_j^{-1} A_j\f$ with
+\f$C_j = G_j \Pi^0_j G_j^T\f$ at the previous estimate, first two rows of (11)), starting at h.
+The algebraic DLT of a small or strongly perspective plane can be far from the Sampson
+minimum; the noise level and the consistency tests must be measured from the minimum. Returns
+the homography (unit norm) and, in `sampson`, its Sampson error. */
+Vector9d sampsonRefinedHomography(const PlanePoints& plane, const Vector9d& h, double s,
+                                  double sp, double& sampson, int iterations = 10);
+
 }}} // namespace cv::multihomography::detail
 
 #endif

@@ -42,7 +42,7 @@ struct PlaneDlt
     Frame frame;
     PlanePoints points;  // in `frame`
     DltResult dlt;
-    double sampson;      // pixels^2
+    double sampson;      // pixels^2, the minimum over homographies (sampsonRefinedHomography)
     int dof() const { return 2 * points.size() - 8; }
 };
 
@@ -58,7 +58,7 @@ std::vector<PlaneDlt> perPlaneDlt(const std::vector<PlanePoints>& pixelPlanes)
         p.points = normalizePlanes(one, p.frame.T, p.frame.Tp)[0];
         p.dlt = estimateDlt(p.points);
         checkPlaneDetermined(p.dlt.null.conditioning, (int)i);
-        p.sampson = sampsonSum(p.points, unvecRowMajor(p.dlt.h), p.frame.s(), p.frame.sp());
+        sampsonRefinedHomography(p.points, p.dlt.h, p.frame.s(), p.frame.sp(), p.sampson);
     }
     return out;
 }
@@ -191,6 +191,9 @@ const char* statusMessage(int status)
     if (status & REFINE_HOMOGRAPHIES_ILL_CONDITIONED_M)
         return "the translation from the homographies was ill-conditioned (nearly parallel "
                "planes?)";
+    if (status & REFINE_HOMOGRAPHIES_INCONSISTENT_PLANE)
+        return "some plane does not fit the joint subspace (see planeConsistency): it received "
+               "its own DLT homography";
     if (status & REFINE_HOMOGRAPHIES_PLANES_REWEIGHTED)
         return "some planes were inconsistent with the joint subspace and were down-weighted "
                "(see planeConsistency)";
@@ -282,7 +285,7 @@ Estimates estimateJointly(const std::vector<PlanePoints>& pixelPlanes,
     report.sigmas = nl.sigma;
     std::vector<Vector9d> h(n);
     std::vector<Matrix9d> cov(n);
-    double separateSampson = 0;
+    std::vector<double> separateSampson(n);
     for (int i = 0; i < n; i++)
     {
         const HomographyEstimate e = inFrame(dltEstimate(dlts[i].points, dlts[i].dlt,
@@ -290,13 +293,13 @@ Estimates estimateJointly(const std::vector<PlanePoints>& pixelPlanes,
                                              dlts[i].frame, f);
         h[i] = e.h;
         cov[i] = e.covariance;
-        separateSampson += dlts[i].sampson;
+        separateSampson[i] = dlts[i].sampson;
     }
 
-    const PlanePoints all = concatenatePlanes(planes);
     DltResult joint;
-    if (singleHomographyExplains(all, n, separateSampson, f.s(), f.sp(), joint))
+    if (singleHomographyExplains(planes, separateSampson, nl.sigma, f.s(), f.sp(), joint))
     {
+        const PlanePoints all = concatenatePlanes(planes);
         report.status |= REFINE_HOMOGRAPHIES_SINGLE_HOMOGRAPHY;
         const double sigma = std::sqrt(sampsonSum(all, unvecRowMajor(joint.h), f.s(), f.sp()) /
                                        std::max(1, 2 * all.size() - 8));
@@ -333,7 +336,7 @@ Estimates estimateJointly(const std::vector<PlanePoints>& pixelPlanes,
     // loses 5 of its 8 degrees of freedom, so its Sampson error should grow by about
     // sigma_i^2 chi^2_5. A plane above the 0.999 quantile has its covariance inflated by the
     // excess, and (8) is solved again (at most kRounds times).
-    const int kRounds = 3;
+    const int kRounds = 10;
     const double kExpected = 5.0, kThreshold = chiSquareQuantile(5.0, 3.09);
     CoreSolution best;
     Matrix94d U;
@@ -367,6 +370,18 @@ Estimates estimateJointly(const std::vector<PlanePoints>& pixelPlanes,
     for (int i = 0; i < n; i++)
     {
         const PlaneDlt& p = dlts[i];
+        // A plane that still fits the subspace far worse than its noise allows after the
+        // reweighting (or whose constrained homography is singular) does not share the motion
+        // found: it keeps its own DLT, and the status says so.
+        const Eigen::Matrix3d Hown = unvecRowMajor(Uown[i] * sub[i].null.x);
+        const Eigen::Vector3d sv = Eigen::JacobiSVD<Eigen::Matrix3d>(Hown).singularValues();
+        if (!(sv[2] > 1e-3 * sv[0]) || report.planeConsistency[i] > kThreshold)
+        {
+            report.status |= REFINE_HOMOGRAPHIES_INCONSISTENT_PLANE;
+            out[i] = inFrame(dltEstimate(p.points, p.dlt, p.frame, nl.sigma[i]), p.frame,
+                             Frame::pixels());
+            continue;
+        }
         const Eigen::MatrixXd Cx = nullVectorCovariance(p.points, Uown[i], sub[i].null,
                                                         nl.sigma[i], p.frame.s(), p.frame.sp());
         HomographyEstimate e;

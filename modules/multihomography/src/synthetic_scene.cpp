@@ -341,10 +341,11 @@ double homographyErrorIndex(InputArray H_, InputArray cleanSrc, InputArray clean
     H_.getMat().convertTo(H, CV_64F);
     if (!checkRange(H))
         CV_Error(Error::StsBadArg, "homographyErrorIndex: H has NaN or infinite entries");
-    const double scale = norm(H);
-    if (!(scale > 0) || std::abs(determinant(H * (1 / scale))) < 1e-14)
-        CV_Error(Error::StsBadArg, "homographyErrorIndex: H is singular");
+    // A nearly singular estimate has a large but well-defined error; only an exactly singular
+    // one (no inverse) is rejected.
     const Matx33d Hinv = H.inv();
+    if (determinant(H) == 0 || !checkRange(Hinv))
+        CV_Error(Error::StsBadArg, "homographyErrorIndex: H is singular");
 
     const Mat src = toPointMatrix(cleanSrc, "homographyErrorIndex: cleanSrc");
     const Mat dst = toPointMatrix(cleanDst, "homographyErrorIndex: cleanDst");

@@ -92,7 +92,11 @@ enum RefineHomographiesStatus
     //! Some planes fitted the joint subspace much worse than their noise allows (see
     //! RefineHomographiesReport::planeConsistency); their covariances were inflated by the excess
     //! and (8) solved again.
-    REFINE_HOMOGRAPHIES_PLANES_REWEIGHTED = 16
+    REFINE_HOMOGRAPHIES_PLANES_REWEIGHTED = 16,
+    //! After the reweighting, some plane still fitted the subspace far worse than its noise
+    //! allows (planeConsistency above the 0.999 quantile of chi^2_5), or its constrained
+    //! homography was singular: that plane received its own normalized DLT homography.
+    REFINE_HOMOGRAPHIES_INCONSISTENT_PLANE = 32
 };
 
 /** @brief Parameters of cv::refineHomographies.

@@ -1,0 +1,166 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// Statistics on the synthetic protocol of Sect. 5.1.1 (3 planes, 20 points each, sigma = 1,
+// the third plane r times noisier): the paper's method against the independent normalized DLT,
+// the unweighted variant and bundle adjustment (18) started from the ground truth.
+
+#include <gtest/gtest.h>
+#include <opencv2/multihomography.hpp>
+
+#include "bundle_adjustment.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace {
+
+using namespace cv;
+
+// Error index (20) of one estimator over the seeds: planes 1-2 and plane 3 separately.
+struct Errors
+{
+    std::vector<double> planes12, plane3;
+    int singular = 0;  // estimates homographyErrorIndex rejects (left out of the statistics)
+};
+
+double mean(const std::vector<double>& v)
+{
+    double s = 0;
+    for (double x : v)
+        s += x;
+    return s / v.size();
+}
+
+double median(std::vector<double> v)
+{
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+}
+
+// Mean of the lowest 95 %: the plain DLT of a small plane under strong noise fails now and then
+// by hundreds of pixels, and such outliers would otherwise decide every comparison.
+double trimmedMean(std::vector<double> v)
+{
+    std::sort(v.begin(), v.end());
+    v.resize(v.size() * 95 / 100);
+    return mean(v);
+}
+
+template <typename Estimator>
+Errors errors(double ratio, int seeds, Estimator estimate)
+{
+    Errors m;
+    for (int seed = 0; seed < seeds; seed++)
+    {
+        multihomography::SyntheticSceneParams sp;
+        sp.ratio = ratio;
+        const multihomography::SyntheticScene sc = multihomography::generateSyntheticScene(sp, seed);
+        const std::vector<Mat> H = estimate(sc);
+        for (int k = 0; k < 3; k++)
+        {
+            try
+            {
+                (k == 2 ? m.plane3 : m.planes12).push_back(
+                    multihomography::homographyErrorIndex(H[k], sc.cleanSrc[k], sc.cleanDst[k]));
+            }
+            catch (const cv::Exception&)
+            {
+                m.singular++;
+            }
+        }
+    }
+    return m;
+}
+
+void print(const char* name, const Errors& e)
+{
+    std::printf("  %-10s planes 1-2: mean %7.4f median %.4f trimmed %.4f | plane 3: mean %7.4f "
+                "median %.4f trimmed %.4f | singular %d\n", name, mean(e.planes12),
+                median(e.planes12), trimmedMean(e.planes12), mean(e.plane3), median(e.plane3),
+                trimmedMean(e.plane3), e.singular);
+}
+
+std::vector<Mat> refine(const multihomography::SyntheticScene& sc, int method, bool weighted)
+{
+    RefineHomographiesParams p;
+    p.method = method;
+    p.weighted = weighted;
+    std::vector<Mat> H;
+    refineHomographies(sc.srcPoints, sc.dstPoints, H, p);
+    return H;
+}
+
+std::vector<std::vector<Point2d> > toPoints(const std::vector<Mat>& sets)
+{
+    std::vector<std::vector<Point2d> > out;
+    for (const Mat& m : sets)
+        out.push_back(std::vector<Point2d>(m.reshape(2, m.rows)));
+    return out;
+}
+
+// BA (18) from the ground truth, sigma_i from the DLT residuals (BA-GT-0 of the paper).
+std::vector<Mat> bundleFromTruth(const multihomography::SyntheticScene& sc)
+{
+    const std::vector<std::vector<Point2d> > src = toPoints(sc.srcPoints);
+    const std::vector<std::vector<Point2d> > dst = toPoints(sc.dstPoints);
+    std::vector<Mat> dltH = refine(sc, REFINE_HOMOGRAPHIES_DLT, true);
+    std::vector<Matx33d> dlt(dltH.begin(), dltH.end());
+    std::vector<Vec3d> v;
+    for (const Mat& vk : sc.v)
+        v.push_back(Vec3d(vk));
+    const multihomography::detail::BundleAdjustmentResult r =
+        multihomography::detail::bundleAdjustHomographies(
+            src, dst, Matx33d(sc.A), Vec3d(sc.t), v,
+            multihomography::detail::dltSigmas(src, dst, dlt));
+    return std::vector<Mat>(r.homographies.begin(), r.homographies.end());
+}
+
+class MultiHomography_Accuracy : public ::testing::TestWithParam<double>
+{
+};
+
+TEST_P(MultiHomography_Accuracy, subspace_beats_dlt)
+{
+    const double ratio = GetParam();
+    const int seeds = 200;
+    const Errors dlt = errors(ratio, seeds, [](const multihomography::SyntheticScene& s) {
+        return refine(s, REFINE_HOMOGRAPHIES_DLT, true);
+    });
+    const Errors sub = errors(ratio, seeds, [](const multihomography::SyntheticScene& s) {
+        return refine(s, REFINE_HOMOGRAPHIES_SUBSPACE, true);
+    });
+    const Errors unw = errors(ratio, seeds, [](const multihomography::SyntheticScene& s) {
+        return refine(s, REFINE_HOMOGRAPHIES_SUBSPACE, false);
+    });
+    const Errors ba = errors(ratio, seeds, bundleFromTruth);
+    std::printf("sigma 1, r %.0f, %d scenes, error index (20):\n", ratio, seeds);
+    print("DLT", dlt);
+    print("SUBSPACE", sub);
+    print("unweighted", unw);
+    print("BA-GT-0", ba);
+    std::printf("  SUBSPACE vs DLT (trimmed): %.1f%% / %.1f%% lower; vs BA-GT-0: %.1f%% / %.1f%% "
+                "higher\n", 100 * (1 - trimmedMean(sub.planes12) / trimmedMean(dlt.planes12)),
+                100 * (1 - trimmedMean(sub.plane3) / trimmedMean(dlt.plane3)),
+                100 * (trimmedMean(sub.planes12) / trimmedMean(ba.planes12) - 1),
+                100 * (trimmedMean(sub.plane3) / trimmedMean(ba.plane3) - 1));
+    EXPECT_EQ(sub.singular, 0);
+    EXPECT_LT(mean(sub.planes12), mean(dlt.planes12));
+    EXPECT_LT(mean(sub.plane3), mean(dlt.plane3));
+    EXPECT_LT(trimmedMean(sub.planes12), trimmedMean(dlt.planes12));
+    EXPECT_LT(trimmedMean(sub.plane3), trimmedMean(dlt.plane3));
+    EXPECT_LT(median(sub.planes12), median(dlt.planes12));
+    EXPECT_LT(median(sub.plane3), median(dlt.plane3));
+    if (ratio > 1)
+    {
+        EXPECT_LT(mean(sub.planes12), mean(unw.planes12));
+        EXPECT_LT(mean(sub.plane3), mean(unw.plane3));
+        EXPECT_LT(trimmedMean(sub.planes12), trimmedMean(unw.planes12));
+        EXPECT_LT(trimmedMean(sub.plane3), trimmedMean(unw.plane3));
+    }
+}
+
+INSTANTIATE_TEST_CASE_P(Ratio, MultiHomography_Accuracy, ::testing::Values(1.0, 5.0));
+
+} // namespace
