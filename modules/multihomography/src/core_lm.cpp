@@ -107,6 +107,18 @@ CoreModel dampedStep(const NormalEquations& ne, const CoreModel& m, double lambd
 
 } // namespace
 
+Eigen::VectorXd coreGradient(const std::vector<Vector9d>& h, const std::vector<ColumnWeight>& w,
+                             const CoreModel& m)
+{
+    const NormalEquations ne = linearize(h, w, m);
+    const size_t n = h.size();
+    Eigen::VectorXd g(12 + 4 * n);
+    g.head<12>() = -2 * ne.bg;
+    for (size_t i = 0; i < n; i++)
+        g.segment<4>(12 + 4 * i) = -2 * ne.bp[i];
+    return g;
+}
+
 CoreSolution solveCoreLM(const std::vector<Vector9d>& h, const std::vector<ColumnWeight>& w,
                          const CoreModel& start, int maxIterations, double epsilon)
 {

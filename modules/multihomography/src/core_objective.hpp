@@ -78,6 +78,11 @@ accepted step changes (8) by less than `epsilon` or after `maxIterations` evalua
 CoreSolution solveCoreLM(const std::vector<Vector9d>& h, const std::vector<ColumnWeight>& w,
                          const CoreModel& start, int maxIterations, double epsilon);
 
+/** Gradient of (8) as the LM solver computes it (-2 sum_i E_i^T W_i r_i), ordered
+(u, t, d_1, v_1, ..., d_n, v_n): exposed to check the Jacobians against finite differences. */
+Eigen::VectorXd coreGradient(const std::vector<Vector9d>& h, const std::vector<ColumnWeight>& w,
+                             const CoreModel& m);
+
 }}} // namespace cv::multihomography::detail
 
 #endif

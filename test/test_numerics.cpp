@@ -1,0 +1,403 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// The building blocks of the estimator against independent references: finite differences,
+// Monte-Carlo covariances, the algebraic identities of Appendices A-C and noise-free recovery.
+
+#include <gtest/gtest.h>
+#include <Eigen/Dense>
+#include <opencv2/multihomography.hpp>
+#include <opencv2/core/eigen.hpp>
+
+#include "core_objective.hpp"
+#include "dlt.hpp"
+#include "normalization.hpp"
+#include "translation.hpp"
+#include "weighted_low_rank.hpp"
+
+#include <random>
+
+namespace {
+
+using namespace cv::multihomography::detail;
+
+PlanePoints toPlane(const cv::Mat& src, const cv::Mat& dst)
+{
+    PlanePoints p;
+    p.src.resize(2, src.rows);
+    p.dst.resize(2, src.rows);
+    for (int j = 0; j < src.rows; j++)
+    {
+        p.src.col(j) << src.at<double>(j, 0), src.at<double>(j, 1);
+        p.dst.col(j) << dst.at<double>(j, 0), dst.at<double>(j, 1);
+    }
+    return p;
+}
+
+// A noise-free 3-plane scene of the generator, in its joint frame: the true homographies
+// (unit norm) and the true t.
+struct CleanScene
+{
+    std::vector<PlanePoints> planes;  // joint frame
+    std::vector<Vector9d> h;
+    Eigen::Vector3d t;
+    Frame frame;
+};
+
+CleanScene cleanScene(int seed, int numPlanes = 3)
+{
+    cv::multihomography::SyntheticSceneParams sp;
+    sp.sigma = 0;
+    sp.numPlanes = numPlanes;
+    const cv::multihomography::SyntheticScene sc =
+        cv::multihomography::generateSyntheticScene(sp, seed);
+    std::vector<PlanePoints> pixel;
+    for (int k = 0; k < numPlanes; k++)
+        pixel.push_back(toPlane(sc.cleanSrc[k], sc.cleanDst[k]));
+    CleanScene out;
+    EXPECT_TRUE(jointNormalization(pixel, out.frame.T, out.frame.Tp));
+    out.planes = normalizePlanes(pixel, out.frame.T, out.frame.Tp);
+    for (int k = 0; k < numPlanes; k++)
+    {
+        Eigen::Matrix3d H;
+        cv::cv2eigen(sc.homographies[k], H);
+        out.h.push_back(vecRowMajor(out.frame.Tp * H * out.frame.T.inverse()).normalized());
+    }
+    Eigen::Vector3d t;
+    cv::cv2eigen(sc.t, t);
+    out.t = (out.frame.Tp * t).normalized();
+    return out;
+}
+
+TEST(MultiHomography_Numerics, dlt_residual_jacobian_matches_finite_differences)
+{
+    std::mt19937 rng(7);
+    std::normal_distribution<double> g;
+    for (int trial = 0; trial < 20; trial++)
+    {
+        Eigen::Matrix3d H;
+        for (int k = 0; k < 9; k++)
+            H.data()[k] = g(rng);
+        Eigen::Vector4d e(g(rng), g(rng), g(rng), g(rng));
+        const Eigen::Matrix<double, 3, 4> J = dltResidualJacobian(H, e.head<2>(), e.tail<2>());
+        const double step = 1e-6;
+        for (int c = 0; c < 4; c++)
+        {
+            Eigen::Vector4d ep = e, em = e;
+            ep[c] += step;
+            em[c] -= step;
+            const Eigen::Vector3d fd =
+                (dltRows(ep.head<2>(), ep.tail<2>()) * vecRowMajor(H) -
+                 dltRows(em.head<2>(), em.tail<2>()) * vecRowMajor(H)) / (2 * step);
+            EXPECT_LT((fd - J.col(c)).norm(), 1e-8 * (1 + fd.norm()));
+        }
+    }
+}
+
+// Appendix D: the first-order covariance of the DLT against Monte-Carlo at small noise.
+TEST(MultiHomography_Numerics, dlt_covariance_matches_monte_carlo)
+{
+    const CleanScene sc = cleanScene(3);
+    const PlanePoints& clean = sc.planes[0];
+    const double sigma = 0.01;  // pixels; the frame's scales turn it into normalized noise
+    const DltResult r0 = estimateDlt(clean);
+    const Eigen::MatrixXd C = nullVectorCovariance(clean, Eigen::MatrixXd::Identity(9, 9), r0.null,
+                                                   sigma, sc.frame.s(), sc.frame.sp());
+    std::mt19937 rng(11);
+    std::normal_distribution<double> g(0, sigma);
+    Matrix9d mc = Matrix9d::Zero();
+    const int trials = 20000;
+    for (int k = 0; k < trials; k++)
+    {
+        PlanePoints p = clean;
+        for (int j = 0; j < p.size(); j++)
+        {
+            p.src(0, j) += sc.frame.s() * g(rng);
+            p.src(1, j) += sc.frame.s() * g(rng);
+            p.dst(0, j) += sc.frame.sp() * g(rng);
+            p.dst(1, j) += sc.frame.sp() * g(rng);
+        }
+        Vector9d h = estimateDlt(p).h;
+        if (h.dot(r0.h) < 0)
+            h = -h;
+        mc += (h - r0.h) * (h - r0.h).transpose() / trials;
+    }
+    const double rel = (mc - C).norm() / C.norm();
+    std::printf("DLT covariance vs Monte-Carlo (%d trials): relative Frobenius error %.4f\n",
+                trials, rel);
+    EXPECT_LT(rel, 0.05);
+    // Rank 8, null vector h.
+    EXPECT_LT((C * r0.h).norm(), 1e-10 * C.norm());
+}
+
+// Appendix A-C on noise-free homographies: M_ij L = 0 for l orthogonal to t, rank M = 3,
+// t^T S = 0, rank S = 2; M_ij entries equal the closed form of Appendix A.
+TEST(MultiHomography_Numerics, appendix_identities)
+{
+    const CleanScene sc = cleanScene(5);
+    const std::vector<Eigen::Matrix3d> H = {unvecRowMajor(sc.h[0]), unvecRowMajor(sc.h[1]),
+                                            unvecRowMajor(sc.h[2])};
+    // Closed form of Appendix A, h1..h9 row-major.
+    const Vector9d& a = sc.h[0];
+    const Vector9d& b = sc.h[1];
+    auto x = [&](int p, int q) { return a[p - 1] * b[q - 1] - b[p - 1] * a[q - 1]; };
+    Eigen::Matrix<double, 3, 6> M12;
+    M12 << x(1, 2), x(4, 5), x(7, 8), x(1, 5) + x(4, 2), x(1, 8) + x(7, 2), x(4, 8) + x(7, 5),
+           x(1, 3), x(4, 6), x(7, 9), x(1, 6) + x(4, 3), x(1, 9) + x(7, 3), x(4, 9) + x(7, 6),
+           x(2, 3), x(5, 6), x(8, 9), x(2, 6) + x(5, 3), x(2, 9) + x(8, 3), x(5, 9) + x(8, 6);
+    EXPECT_LT((pairMatrix(H[0], H[1]) - M12).norm(), 1e-14);
+
+    // Any l orthogonal to t gives M_ij L = 0 (22).
+    const Eigen::Vector3d l = sc.t.unitOrthogonal() + 0.3 * sc.t.cross(sc.t.unitOrthogonal());
+    Eigen::Matrix<double, 6, 1> L;
+    L << l[0] * l[0], l[1] * l[1], l[2] * l[2], l[0] * l[1], l[0] * l[2], l[1] * l[2];
+    std::vector<Matrix9d> unit(3, Matrix9d::Identity());
+    Eigen::MatrixXd M, CM;
+    buildM(sc.h, unit, selectPairs(unit, 5), M, CM);
+    EXPECT_LT((M * L).norm(), 1e-12 * M.norm());
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(M, Eigen::ComputeFullV);
+    const Eigen::VectorXd s = svd.singularValues();
+    EXPECT_GT(s[2], 1e-6 * s[0]);   // rank 3 (Appendix B)
+    EXPECT_LT(s[3], 1e-12 * s[0]);
+    const Eigen::Matrix<double, 3, 9> S = buildS(svd.matrixV().rightCols<3>());
+    EXPECT_LT((sc.t.transpose() * S).norm(), 1e-12 * S.norm());  // Appendix C
+    const Eigen::Vector3d sS = Eigen::JacobiSVD<Eigen::Matrix<double, 3, 9> >(S).singularValues();
+    EXPECT_GT(sS[1], 1e-6 * sS[0]);
+    // translationFromHomographies recovers t exactly, weighted or not.
+    std::vector<Matrix9d> cov(3);
+    for (int i = 0; i < 3; i++)
+        cov[i] = 1e-6 * (Matrix9d::Identity() - sc.h[i] * sc.h[i].transpose());
+    for (bool weighted : {false, true})
+    {
+        const TranslationEstimate te = translationFromHomographies(sc.h, cov, weighted);
+        EXPECT_NEAR(std::abs(te.t.dot(sc.t)), 1.0, 1e-10) << "weighted " << weighted;
+        EXPECT_TRUE(te.wellConditioned);
+    }
+    // The epipole of F is t as well.
+    Eigen::Vector3d te;
+    ASSERT_TRUE(epipoleFromFundamental(sc.planes, te));
+    EXPECT_NEAR(std::abs(te.dot(sc.t)), 1.0, 1e-10);
+}
+
+// Appendix E: C_zeta = Phi diag(C_i) Phi^T with Phi the Jacobian of vec(M^T) by finite
+// differences.
+TEST(MultiHomography_Numerics, m_covariance_matches_finite_difference_jacobian)
+{
+    std::mt19937 rng(3);
+    std::normal_distribution<double> g;
+    const int n = 4;
+    std::vector<Vector9d> h(n);
+    std::vector<Matrix9d> C(n);
+    for (int i = 0; i < n; i++)
+    {
+        for (int k = 0; k < 9; k++)
+            h[i][k] = g(rng);
+        Matrix9d X;
+        for (int k = 0; k < 81; k++)
+            X.data()[k] = g(rng);
+        C[i] = X * X.transpose();
+    }
+    const std::vector<std::pair<int, int> > pairs = selectPairs(C, 5);
+    Eigen::MatrixXd M, CM;
+    buildM(h, C, pairs, M, CM);
+    auto vecM = [&](const std::vector<Vector9d>& hh) {
+        Eigen::MatrixXd Mx, Cx;
+        buildM(hh, C, pairs, Mx, Cx);
+        Eigen::MatrixXd Mt = Mx.transpose();
+        return Eigen::VectorXd(Eigen::Map<Eigen::VectorXd>(Mt.data(), Mt.size()));
+    };
+    Eigen::MatrixXd Phi(18 * pairs.size(), 9 * n);
+    const double step = 1e-6;
+    for (int i = 0; i < n; i++)
+        for (int k = 0; k < 9; k++)
+        {
+            std::vector<Vector9d> hp = h, hm = h;
+            hp[i][k] += step;
+            hm[i][k] -= step;
+            Phi.col(9 * i + k) = (vecM(hp) - vecM(hm)) / (2 * step);
+        }
+    Eigen::MatrixXd Ceta = Eigen::MatrixXd::Zero(9 * n, 9 * n);
+    for (int i = 0; i < n; i++)
+        Ceta.block<9, 9>(9 * i, 9 * i) = C[i];
+    const Eigen::MatrixXd ref = Phi * Ceta * Phi.transpose();
+    EXPECT_LT((CM - ref).norm(), 1e-6 * ref.norm());
+}
+
+TEST(MultiHomography_Numerics, weighted_null_space)
+{
+    std::mt19937 rng(5);
+    std::normal_distribution<double> g;
+    // Y = A B^T + noise, rank 3, 9 x 6.
+    Eigen::MatrixXd A(9, 3), B(6, 3);
+    for (int k = 0; k < A.size(); k++)
+        A.data()[k] = g(rng);
+    for (int k = 0; k < B.size(); k++)
+        B.data()[k] = g(rng);
+    const Eigen::MatrixXd Y0 = A * B.transpose();
+    // Noise-free: the exact null space, whatever the weights.
+    Eigen::MatrixXd X(54, 54);
+    for (int k = 0; k < X.size(); k++)
+        X.data()[k] = g(rng);
+    const Eigen::MatrixXd C = 1e-4 * X * X.transpose();
+    const WeightedNullSpace exact = weightedNullSpace(Y0, C, 3);
+    EXPECT_LT((Y0 * exact.N).norm(), 1e-10 * Y0.norm());
+    // Isotropic covariance: the SVD null space is optimal.
+    Eigen::MatrixXd Y = Y0;
+    for (int k = 0; k < Y.size(); k++)
+        Y.data()[k] += 0.01 * g(rng);
+    const WeightedNullSpace iso = weightedNullSpace(Y, Eigen::MatrixXd::Identity(54, 54), 3);
+    EXPECT_NEAR(iso.cost, iso.svdCost, 1e-9 * iso.svdCost);
+    // Heteroscedastic noise drawn from C: the weighted null space is closer to the truth than
+    // the SVD one on average, and its cost never exceeds the SVD one's.
+    Eigen::LLT<Eigen::MatrixXd> llt(C);
+    double errW = 0, errS = 0;
+    for (int trial = 0; trial < 50; trial++)
+    {
+        Eigen::VectorXd z(54);
+        for (int k = 0; k < 54; k++)
+            z[k] = g(rng);
+        const Eigen::VectorXd e = llt.matrixL() * z;
+        Eigen::MatrixXd Yn = Y0;
+        for (int r = 0; r < 9; r++)
+            for (int c = 0; c < 6; c++)
+                Yn(r, c) += e[6 * r + c];
+        const WeightedNullSpace w = weightedNullSpace(Yn, C, 3);
+        EXPECT_LE(w.cost, w.svdCost * (1 + 1e-12));
+        const Eigen::MatrixXd Ns =
+            Eigen::JacobiSVD<Eigen::MatrixXd>(Yn, Eigen::ComputeFullV).matrixV().rightCols(3);
+        errW += (Y0 * w.N).norm();
+        errS += (Y0 * Ns).norm();
+    }
+    std::printf("null-space residual |Y0 N|: weighted %.4g, SVD %.4g (sum over 50 trials)\n",
+                errW, errS);
+    EXPECT_LT(errW, errS);
+}
+
+// A random model with h = model + noise, weights from random covariances of rank 8.
+struct CoreProblem
+{
+    std::vector<Vector9d> h;
+    std::vector<ColumnWeight> w;
+    CoreModel model;
+};
+
+CoreProblem randomCoreProblem(int seed, int n, double noise)
+{
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> g;
+    CoreProblem pb;
+    pb.model.u = Vector9d::NullaryExpr([&](Eigen::Index) { return g(rng); });
+    pb.model.t = Eigen::Vector3d(g(rng), g(rng), g(rng));
+    pb.model.d.resize(n);
+    for (int i = 0; i < n; i++)
+    {
+        pb.model.d[i] = 1 + 0.2 * g(rng);
+        pb.model.v.push_back(Eigen::Vector3d(g(rng), g(rng), g(rng)));
+        Vector9d hi = modelColumn(pb.model, i);
+        for (int k = 0; k < 9; k++)
+            hi[k] += noise * g(rng);
+        hi.normalize();
+        Matrix9d X;
+        for (int k = 0; k < 81; k++)
+            X.data()[k] = g(rng);
+        const Matrix9d P = Matrix9d::Identity() - hi * hi.transpose();
+        pb.h.push_back(hi);
+        pb.w.push_back(columnWeight(hi, 1e-4 * P * (X * X.transpose() + Matrix9d::Identity()) * P));
+    }
+    return pb;
+}
+
+TEST(MultiHomography_Numerics, core_gradient_matches_finite_differences)
+{
+    const CoreProblem pb = randomCoreProblem(1, 4, 0.05);
+    const Eigen::VectorXd grad = coreGradient(pb.h, pb.w, pb.model);
+    auto perturbed = [&](int k, double dx) {
+        CoreModel m = pb.model;
+        if (k < 9)
+            m.u[k] += dx;
+        else if (k < 12)
+            m.t[k - 9] += dx;
+        else if ((k - 12) % 4 == 0)
+            m.d[(k - 12) / 4] += dx;
+        else
+            m.v[(k - 12) / 4][(k - 12) % 4 - 1] += dx;
+        return coreObjective(pb.h, pb.w, m);
+    };
+    for (int k = 0; k < grad.size(); k++)
+    {
+        const double step = 1e-6;
+        const double fd = (perturbed(k, step) - perturbed(k, -step)) / (2 * step);
+        EXPECT_NEAR(grad[k], fd, 1e-6 * (1 + std::abs(fd))) << "parameter " << k;
+    }
+}
+
+TEST(MultiHomography_Numerics, column_weight_pins_the_scale)
+{
+    const CoreProblem pb = randomCoreProblem(2, 1, 0.0);
+    const Vector9d& h = pb.h[0];
+    const Matrix9d& W = pb.w[0].W;
+    // h is an eigenvector of W (the pinned scale), and W = L L^T.
+    const Vector9d Wh = W * h;
+    EXPECT_LT((Wh - h.dot(Wh) * h).norm(), 1e-9 * Wh.norm());
+    EXPECT_GT(h.dot(Wh), 0);
+    EXPECT_LT((pb.w[0].L * pb.w[0].L.transpose() - W).norm(), 1e-9 * W.norm());
+    // The trivial model costs something: u = 0, v = 0 leaves the residual h.
+    EXPECT_GT(h.dot(Wh), 1e-3 * W.trace());
+}
+
+TEST(MultiHomography_Numerics, gauge_normalization_keeps_the_homographies)
+{
+    CoreProblem pb = randomCoreProblem(4, 5, 0.0);
+    CoreModel m = pb.model;
+    normalizeGauge(m);
+    EXPECT_NEAR(m.t.norm(), 1.0, 1e-12);
+    EXPECT_NEAR(m.u.norm(), 1.0, 1e-12);
+    EXPECT_LT((translationBasis(m.t).transpose() * m.u).norm(), 1e-12);
+    for (int i = 0; i < 5; i++)
+        EXPECT_LT((modelColumn(m, i) - modelColumn(pb.model, i)).norm(),
+                  1e-12 * modelColumn(pb.model, i).norm());
+}
+
+// Noise-free columns: both solvers reach objective ~0 from the SVD initialization at the true t.
+TEST(MultiHomography_Numerics, core_solvers_recover_noise_free_model)
+{
+    const CleanScene sc = cleanScene(9, 4);
+    std::vector<ColumnWeight> w(sc.h.size(), identityWeight());
+    const CoreModel start = initialModel(sc.h, sc.t);
+    for (int solver = 0; solver < 2; solver++)
+    {
+        const CoreSolution s = solver == 0 ? solveCoreLM(sc.h, w, start, 1000, 1e-30)
+                                           : solveCoreAlternation(sc.h, w, start, 1000, 1e-30);
+        EXPECT_LT(s.objective, 1e-20) << "solver " << solver;
+        EXPECT_NEAR(std::abs(s.model.t.dot(sc.t)), 1.0, 1e-10);
+    }
+}
+
+// The paper's alternation and the LM solver minimize the same objective (8): from the same
+// start they reach the same value (the alternation slowly: it gets many sweeps here).
+TEST(MultiHomography_Numerics, lm_and_alternation_reach_the_same_objective)
+{
+    int same = 0, lmLower = 0;
+    const int trials = 20;
+    for (int seed = 0; seed < trials; seed++)
+    {
+        const CoreProblem pb = randomCoreProblem(100 + seed, 3, 0.01);
+        CoreModel start = pb.model;
+        start.t += Eigen::Vector3d(0.05, -0.03, 0.02);
+        const CoreSolution lm = solveCoreLM(pb.h, pb.w, start, 500, 1e-12);
+        const CoreSolution alt = solveCoreAlternation(pb.h, pb.w, start, 200000, 1e-13);
+        EXPECT_TRUE(lm.converged);
+        if (std::abs(lm.objective - alt.objective) <= 1e-6 * (1 + lm.objective))
+            same++;
+        else if (lm.objective < alt.objective)
+            lmLower++;
+        EXPECT_LE(lm.iterations, 100);
+    }
+    std::printf("LM vs alternation: same objective in %d of %d, LM lower in %d\n", same, trials,
+                lmLower);
+    EXPECT_GE(same + lmLower, trials);
+    EXPECT_GE(same, trials * 8 / 10);
+}
+
+} // namespace
