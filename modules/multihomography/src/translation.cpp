@@ -127,7 +127,7 @@ TranslationEstimate translationFromHomographies(const std::vector<Vector9d>& h,
 
     Eigen::Matrix<double, 6, 3> N;
     if (weighted)
-        N = weightedNullSpace(M, CM, 3).N;
+        N = weightedNullSpace(M, CM, 3, 10).N;
     else
         N = Eigen::JacobiSVD<Eigen::MatrixXd>(M, Eigen::ComputeFullV).matrixV().rightCols(3);
     const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(M).singularValues();
