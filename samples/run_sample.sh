@@ -4,7 +4,7 @@
 # of this distribution and at http://opencv.org/license.html.
 #
 # Quick start on Debian 12: installs the build dependencies (only when some are missing), builds
-# the standalone build in <repository>/build and runs samples/cpp/refine_homographies on the
+# the standalone build in <repository>/build/cpp and runs samples/cpp/refine_homographies on the
 # bundled data (samples/data), writing its pictures to <repository>/build/sample-output.
 #
 # Usage (as root, or as a user with sudo, from any folder):
@@ -12,38 +12,11 @@
 set -euo pipefail
 
 REPO_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-BUILD_DIR="${REPO_ROOT}/build"
-OUT_DIR="${BUILD_DIR}/sample-output"
-PACKAGES=(build-essential cmake ninja-build ccache libopencv-dev libeigen3-dev libceres-dev
-          libgtest-dev)
-
-install_missing_packages() {
-    local missing=() pkg
-    for pkg in "${PACKAGES[@]}"; do
-        if ! dpkg-query -W -f='${Status}' "${pkg}" 2>/dev/null | grep -q "install ok installed"
-        then
-            missing+=("${pkg}")
-        fi
-    done
-    if [ "${#missing[@]}" -eq 0 ]; then
-        echo "All build dependencies are installed."
-        return
-    fi
-    local sudo=()
-    if [ "$(id -u)" -ne 0 ]; then
-        if ! command -v sudo >/dev/null; then
-            echo "error: missing packages ${missing[*]}; run as root to install them" >&2
-            exit 1
-        fi
-        sudo=(sudo)
-    fi
-    echo "Installing ${missing[*]}"
-    "${sudo[@]}" apt-get update
-    "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
-        "${missing[@]}"
-}
-
-install_missing_packages
+BUILD_DIR="${REPO_ROOT}/build/cpp"
+OUT_DIR="${REPO_ROOT}/build/sample-output"
+"${REPO_ROOT}/scripts/apt_install.sh" build-essential cmake ninja-build ccache libopencv-dev \
+    libeigen3-dev libceres-dev libgtest-dev
+export CCACHE_DIR="${MULTIHOMOGRAPHY_CACHE:-$HOME/.cache/multihomography}/ccache"
 
 cmake -S "${REPO_ROOT}" -B "${BUILD_DIR}" -G Ninja -DCMAKE_BUILD_TYPE=Release \
       -DCMAKE_CXX_COMPILER_LAUNCHER=ccache

@@ -8,3 +8,7 @@ target_link_libraries(test_multihomography PRIVATE multihomography_objects GTest
 target_compile_definitions(test_multihomography PRIVATE
     MH_DATA_DIR="${PROJECT_SOURCE_DIR}/samples/data")
 gtest_discover_tests(test_multihomography DISCOVERY_TIMEOUT 60)
+
+# The C++ results that the Python tests compare cv2 with (test/run_all.sh runs it).
+add_executable(write_cxx_reference ${CMAKE_CURRENT_SOURCE_DIR}/reference/write_cxx_reference.cpp)
+target_link_libraries(write_cxx_reference PRIVATE opencv_multihomography)

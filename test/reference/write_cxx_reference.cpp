@@ -1,0 +1,104 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// Writes inputs and C++ results of cv::refineHomographies to a cv::FileStorage YAML file that
+// the Python tests (modules/multihomography/misc/python/test) read back: cv2 must reproduce
+// them to 1e-12. Layout: see the docstring of test_multihomography.py.
+//   write_cxx_reference <out.yml>
+
+#include <opencv2/multihomography.hpp>
+
+#include <cstdio>
+
+using namespace cv;
+
+static void writeMats(FileStorage& fs, const char* name, const std::vector<Mat>& mats)
+{
+    fs << name << "[";
+    for (const Mat& m : mats)
+        fs << m;
+    fs << "]";
+}
+
+static void writeCase(FileStorage& fs, const char* name, const std::vector<Mat>& src,
+                      const std::vector<Mat>& dst, const RefineHomographiesParams& p,
+                      bool withReport, const std::vector<Mat>& masks = std::vector<Mat>())
+{
+    std::vector<Mat> H;
+    RefineHomographiesReport r;
+    const double error = withReport ? refineHomographies(src, dst, H, r, p, masks)
+                                    : refineHomographies(src, dst, H, p);
+    fs << "{" << "name" << name << "withReport" << (int)withReport;
+    fs << "params" << "{" << "method" << p.method << "criteria" << "{" << "type"
+       << p.criteria.type << "maxCount" << p.criteria.maxCount << "epsilon" << p.criteria.epsilon
+       << "}" << "weighted" << (int)p.weighted << "initialization" << p.initialization
+       << "solver" << p.solver << "inlierThreshold" << p.inlierThreshold << "}";
+    writeMats(fs, "srcPoints", src);
+    writeMats(fs, "dstPoints", dst);
+    if (!masks.empty())
+        writeMats(fs, "masks", masks);
+    fs << "error" << error;
+    writeMats(fs, "homographies", H);
+    if (withReport)
+    {
+        fs << "report" << "{" << "t" << r.t << "subspace" << r.subspace;
+        writeMats(fs, "normalization", r.normalization);
+        fs << "objective" << r.objective << "iterations" << r.iterations << "initialization"
+           << r.initialization << "objectiveFromHomographies" << r.objectiveFromHomographies
+           << "objectiveFromEpipole" << r.objectiveFromEpipole << "sigmas" << Mat(r.sigmas);
+        writeMats(fs, "covariances", r.covariances);
+        fs << "planeConsistency" << Mat(r.planeConsistency) << "status" << r.status << "message"
+           << r.message << "}";
+    }
+    fs << "}";
+}
+
+int main(int argc, char** argv)
+{
+    if (argc != 2)
+    {
+        std::fprintf(stderr, "usage: %s <out.yml>\n", argv[0]);
+        return 2;
+    }
+    FileStorage fs(argv[1], FileStorage::WRITE);
+    if (!fs.isOpened())
+    {
+        std::fprintf(stderr, "error: cannot write %s\n", argv[1]);
+        return 1;
+    }
+    multihomography::SyntheticSceneParams sp;
+    sp.ratio = 3;
+    const multihomography::SyntheticScene sc = multihomography::generateSyntheticScene(sp, 1);
+    sp.numPlanes = 5;
+    const multihomography::SyntheticScene sc5 = multihomography::generateSyntheticScene(sp, 2);
+
+    fs << "cases" << "[";
+    RefineHomographiesParams p;
+    writeCase(fs, "subspace_default", sc.srcPoints, sc.dstPoints, p, true);
+    writeCase(fs, "subspace_plain_overload", sc.srcPoints, sc.dstPoints, p, false);
+    p.solver = REFINE_HOMOGRAPHIES_SOLVER_ALTERNATION;
+    writeCase(fs, "subspace_alternation", sc.srcPoints, sc.dstPoints, p, true);
+    p = RefineHomographiesParams();
+    p.weighted = false;
+    p.initialization = REFINE_HOMOGRAPHIES_INIT_EPIPOLE;
+    writeCase(fs, "subspace_unweighted_epipole", sc.srcPoints, sc.dstPoints, p, true);
+    p = RefineHomographiesParams();
+    p.method = REFINE_HOMOGRAPHIES_DLT;
+    writeCase(fs, "dlt", sc.srcPoints, sc.dstPoints, p, true);
+    p.method = REFINE_HOMOGRAPHIES_RANK4;
+    writeCase(fs, "rank4_five_planes", sc5.srcPoints, sc5.dstPoints, p, true);
+    // Masks: every third point of each plane left out.
+    std::vector<Mat> masks;
+    for (const Mat& s : sc.srcPoints)
+    {
+        Mat m(s.rows, 1, CV_8U, Scalar(1));
+        for (int j = 0; j < s.rows; j += 3)
+            m.at<uchar>(j) = 0;
+        masks.push_back(m);
+    }
+    writeCase(fs, "subspace_masks", sc.srcPoints, sc.dstPoints, RefineHomographiesParams(), true,
+              masks);
+    fs << "]";
+    return 0;
+}
