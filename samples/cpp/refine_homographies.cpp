@@ -145,9 +145,9 @@ void printReport(const cv::RefineHomographiesReport& r, size_t planes)
                            : (r.initialization == cv::REFINE_HOMOGRAPHIES_INIT_EPIPOLE
                                   ? "from the epipole" : "none");
     std::cout << "joint refinement on all points: " << (r.message.empty() ? "ok" : r.message)
-              << cv::format(" (status %d; objective (8) = %.4g, about chi-square with 4n - 7 = "
+              << cv::format(" (status %d; objective (8) = %.4g, about chi-square with 5n - 7 = "
                             "%d dof if the model holds; %d iterations; initialization %s)\n",
-                            r.status, r.objective, 4 * int(planes) - 7, r.iterations, init);
+                            r.status, r.objective, 5 * int(planes) - 7, r.iterations, init);
 }
 
 // ---------------------------------------------------------------------------------------------
