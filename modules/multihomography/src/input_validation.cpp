@@ -63,7 +63,11 @@ static Matx33d readHomography(InputArrayOfArrays hs, int i)
                                      "matrix", i));
     Matx33d H;
     m.convertTo(H, CV_64F);
-    if (!checkRange(H, true, nullptr, -DBL_MAX, DBL_MAX) || std::abs(determinant(H)) < 1e-300)
+    // Scale-free: the singular values' ratio, not the determinant.
+    Vec3d w;
+    if (checkRange(H, true, nullptr, -DBL_MAX, DBL_MAX))
+        SVD::compute(H, w, SVD::NO_UV);
+    if (!checkRange(H, true, nullptr, -DBL_MAX, DBL_MAX) || !(w[2] > 1e-12 * w[0]))
         CV_Error_(Error::StsBadArg, ("initialHomographies[%d]: expected a finite invertible "
                                      "3x3 matrix", i));
     return H;
@@ -125,8 +129,10 @@ std::vector<PlanePoints> readPlanes(InputArrayOfArrays srcPoints, InputArrayOfAr
         for (int j = 0; j < count; j++)
             kept += inlier[j] != 0;
         if (kept < 4)
-            CV_Error_(Error::StsBadArg, ("srcPoints[%d]: expected at least 4 (inlier) points, "
-                                         "got %d", i, kept));
+            CV_Error_(Error::StsBadArg, ("%s[%d]: expected at least 4 (inlier) points, got %d",
+                                         haveMasks ? "masks" : (haveH ? "initialHomographies"
+                                                                      : "srcPoints"),
+                                         i, kept));
         planes[i].src.resize(2, kept);
         planes[i].dst.resize(2, kept);
         for (int j = 0, k = 0; j < count; j++)

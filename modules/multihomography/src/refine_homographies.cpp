@@ -150,10 +150,11 @@ double rmsSymmetricTransferError(const std::vector<PlanePoints>& planes,
     {
         Eigen::Matrix3d H;
         cv2eigen(homographies[i], H);
-        Eigen::FullPivLU<Eigen::Matrix3d> lu(H);
-        if (!lu.isInvertible())
+        // Only an exactly singular H has no inverse; badly scaled (huge or tiny coordinates) but
+        // invertible ones are fine.
+        const Eigen::Matrix3d Hi = H.inverse();
+        if (H.determinant() == 0 || !Hi.allFinite())
             return std::numeric_limits<double>::infinity();
-        const Eigen::Matrix3d Hi = lu.inverse();
         for (int j = 0; j < planes[i].size(); j++)
         {
             const Eigen::Vector2d x = planes[i].src.col(j), y = planes[i].dst.col(j);

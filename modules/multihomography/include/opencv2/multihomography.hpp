@@ -136,8 +136,9 @@ struct CV_EXPORTS_W_SIMPLE RefineHomographiesReport
 {
     CV_WRAP RefineHomographiesReport();
 
-    //! Translation / epipole in the second view, 3x1 CV_64F, unit norm; empty for the DLT method
-    //! and when the status has REFINE_HOMOGRAPHIES_SINGLE_HOMOGRAPHY.
+    //! Translation / epipole in the second view, 3x1 CV_64F, unit norm, up to sign (its largest
+    //! entry made positive); empty for the DLT and RANK4 methods and when the status has
+    //! REFINE_HOMOGRAPHIES_SINGLE_HOMOGRAPHY.
     CV_PROP_RW Mat t;
     //! Orthonormal 9x4 CV_64F basis of the homography subspace \f$[u, U_t]\f$ in normalized
     //! coordinates (rank-4 basis for RANK4; empty for DLT).
