@@ -14,6 +14,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_common.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -25,6 +27,7 @@
 namespace {
 
 using namespace cv;
+using namespace mhtest;
 using namespace cv::multihomography;
 
 // ---------------------------------------------------------------------------------------------
@@ -100,25 +103,7 @@ double relativeDifference(const std::vector<Mat>& A, const std::vector<Mat>& B)
     return diff / scale;
 }
 
-bool bitIdentical(const Mat& a, const Mat& b)
-{
-    if (a.size != b.size || a.type() != b.type())
-        return false;
-    const Mat ac = a.isContinuous() ? a : a.clone(), bc = b.isContinuous() ? b : b.clone();
-    return a.empty() || std::memcmp(ac.data, bc.data, a.total() * a.elemSize()) == 0;
-}
-
-bool bitIdentical(const std::vector<Mat>& a, const std::vector<Mat>& b)
-{
-    if (a.size() != b.size())
-        return false;
-    for (size_t i = 0; i < a.size(); i++)
-        if (!bitIdentical(a[i], b[i]))
-            return false;
-    return true;
-}
-
-bool bitIdentical(const Result& a, const Result& b)
+bool sameResult(const Result& a, const Result& b)
 {
     const RefineHomographiesReport &x = a.report, &y = b.report;
     return bitIdentical(a.H, b.H) && std::memcmp(&a.rms, &b.rms, sizeof(double)) == 0 &&
@@ -132,38 +117,6 @@ bool bitIdentical(const Result& a, const Result& b)
            x.message == y.message;
 }
 
-Point2d transfer(const Matx33d& H, const Point2d& x)
-{
-    const Vec3d y = H * Vec3d(x.x, x.y, 1);
-    return Point2d(y[0] / y[2], y[1] / y[2]);
-}
-
-Point2d pointAt(const Mat& pts, int j)
-{
-    return Point2d(pts.at<double>(j, 0), pts.at<double>(j, 1));
-}
-
-//! Independent RMS symmetric transfer error over all (inlier) points of all planes.
-double rmsSymmetricTransfer(const std::vector<Mat>& src, const std::vector<Mat>& dst,
-                            const std::vector<Mat>& H, const std::vector<Mat>& masks = {})
-{
-    double sum = 0;
-    int count = 0;
-    for (size_t k = 0; k < H.size(); k++)
-    {
-        const Matx33d h(H[k]), hi = h.inv();
-        for (int j = 0; j < src[k].rows; j++)
-        {
-            if (!masks.empty() && !masks[k].at<uchar>(j))
-                continue;
-            const Point2d x = pointAt(src[k], j), xp = pointAt(dst[k], j);
-            const Point2d a = transfer(h, x) - xp, b = transfer(hi, xp) - x;
-            sum += a.dot(a) + b.dot(b);
-            count += 2;
-        }
-    }
-    return std::sqrt(sum / count);
-}
 
 //! Row-major vectorization of a 3x3 matrix as a 9x1 column.
 Mat vec9(const Mat& H)
@@ -615,7 +568,7 @@ TEST(MultiHomography_Api, masks_exclude_outliers)
         const RefineHomographiesParams p = paramsFor(method);
         const Result clean = refine(sc.srcPoints, sc.dstPoints, p);
         const Result masked = refine(src, dst, p, masks);
-        EXPECT_TRUE(bitIdentical(clean, masked));
+        EXPECT_TRUE(sameResult(clean, masked));
         EXPECT_NEAR(masked.rms, rmsSymmetricTransfer(src, dst, masked.H, masks),
                     1e-10 * masked.rms);
         // The outliers matter when not masked.
@@ -650,11 +603,11 @@ TEST(MultiHomography_Api, initial_homographies_select_inliers)
         p.inlierThreshold = 3;
         const Result clean = refine(sc.srcPoints, sc.dstPoints, p);
         const Result viaH = refine(src, dst, p, noArray(), sc.homographies);
-        EXPECT_TRUE(bitIdentical(clean, viaH));
+        EXPECT_TRUE(sameResult(clean, viaH));
         // Masks take precedence over the initial homographies.
         const Result both = refine(src, dst, p, masks, std::vector<Mat>(3, Mat::eye(3, 3,
                                                                                     CV_64F)));
-        EXPECT_TRUE(bitIdentical(clean, both));
+        EXPECT_TRUE(sameResult(clean, both));
     }
     // A tighter threshold drops genuine points too, exactly by the documented rule.
     RefineHomographiesParams p;
@@ -668,7 +621,7 @@ TEST(MultiHomography_Api, initial_homographies_select_inliers)
     }
     std::printf("[api] inlierThreshold 0.6 keeps %d of %d genuine points\n", kept, genuine);
     EXPECT_LT(kept, genuine);
-    EXPECT_TRUE(bitIdentical(refine(src, dst, p, tight), refine(src, dst, p, noArray(),
+    EXPECT_TRUE(sameResult(refine(src, dst, p, tight), refine(src, dst, p, noArray(),
                                                                   sc.homographies)));
 }
 
@@ -682,11 +635,11 @@ TEST(MultiHomography_Api, deterministic)
     for (int solver : solvers)
     {
         const RefineHomographiesParams p = paramsFor(REFINE_HOMOGRAPHIES_SUBSPACE, solver);
-        EXPECT_TRUE(bitIdentical(refine(sc.srcPoints, sc.dstPoints, p),
+        EXPECT_TRUE(sameResult(refine(sc.srcPoints, sc.dstPoints, p),
                                  refine(sc.srcPoints, sc.dstPoints, p)));
     }
     const RefineHomographiesParams dlt = paramsFor(REFINE_HOMOGRAPHIES_DLT);
-    EXPECT_TRUE(bitIdentical(refine(sc.srcPoints, sc.dstPoints, dlt),
+    EXPECT_TRUE(sameResult(refine(sc.srcPoints, sc.dstPoints, dlt),
                              refine(sc.srcPoints, sc.dstPoints, dlt)));
 }
 

@@ -13,6 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_common.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -25,35 +27,7 @@
 namespace {
 
 using namespace cv;
-
-Point2d transfer(const Matx33d& H, const Point2d& x)
-{
-    const Vec3d y = H * Vec3d(x.x, x.y, 1);
-    return Point2d(y[0] / y[2], y[1] / y[2]);
-}
-
-//! Independent RMS symmetric transfer error over the inliers (all points without masks).
-double rmsSymmetricTransfer(const std::vector<Mat>& src, const std::vector<Mat>& dst,
-                            const std::vector<Mat>& H, const std::vector<Mat>& masks = {})
-{
-    double sum = 0;
-    int count = 0;
-    for (size_t k = 0; k < H.size(); k++)
-    {
-        const Matx33d h(H[k]), hi = h.inv();
-        for (int j = 0; j < src[k].rows; j++)
-        {
-            if (!masks.empty() && !masks[k].at<uchar>(j))
-                continue;
-            const Point2d x(src[k].at<double>(j, 0), src[k].at<double>(j, 1));
-            const Point2d xp(dst[k].at<double>(j, 0), dst[k].at<double>(j, 1));
-            const Point2d a = transfer(h, x) - xp, b = transfer(hi, xp) - x;
-            sum += a.dot(a) + b.dot(b);
-            count += 2;
-        }
-    }
-    return std::sqrt(sum / count);
-}
+using namespace mhtest;
 
 //! Error index (20) of H against the true homography: the measured view-1 corners x and
 //! x' = H_true x as the noise-free correspondences.

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_common.hpp"
+
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -18,6 +20,7 @@
 namespace {
 
 using namespace cv;
+using namespace mhtest;
 using namespace cv::multihomography;
 
 Vec3d toVec3(const Mat& m)
@@ -53,25 +56,7 @@ Vec3d cameraCenter(const Mat& P)
                  c.at<double>(2) / c.at<double>(3));
 }
 
-bool bitIdentical(const Mat& a, const Mat& b)
-{
-    if (a.size != b.size || a.type() != b.type())
-        return false;
-    CV_Assert(a.isContinuous() && b.isContinuous());
-    return std::memcmp(a.data, b.data, a.total() * a.elemSize()) == 0;
-}
-
-bool bitIdentical(const std::vector<Mat>& a, const std::vector<Mat>& b)
-{
-    if (a.size() != b.size())
-        return false;
-    for (size_t i = 0; i < a.size(); i++)
-        if (!bitIdentical(a[i], b[i]))
-            return false;
-    return true;
-}
-
-bool bitIdentical(const SyntheticScene& a, const SyntheticScene& b)
+bool sameScene(const SyntheticScene& a, const SyntheticScene& b)
 {
     return bitIdentical(a.srcPoints, b.srcPoints) && bitIdentical(a.dstPoints, b.dstPoints) &&
            bitIdentical(a.cleanSrc, b.cleanSrc) && bitIdentical(a.cleanDst, b.cleanDst) &&
@@ -343,7 +328,7 @@ TEST(MultiHomography_SyntheticScene, deterministic_for_a_seed)
     {
         const SyntheticScene a = generateSyntheticScene(p, seed);
         const SyntheticScene b = generateSyntheticScene(p, seed);
-        EXPECT_TRUE(bitIdentical(a, b)) << "seed " << seed;
+        EXPECT_TRUE(sameScene(a, b)) << "seed " << seed;
         const SyntheticScene c = generateSyntheticScene(p, seed + 1);
         EXPECT_FALSE(bitIdentical(a.cleanSrc, c.cleanSrc)) << "seed " << seed;
         EXPECT_FALSE(bitIdentical(a.A, c.A)) << "seed " << seed;

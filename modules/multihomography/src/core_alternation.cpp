@@ -67,12 +67,7 @@ CoreSolution solveCoreAlternation(const std::vector<Vector9d>& h,
                                   const std::vector<ColumnWeight>& w, const CoreModel& start,
                                   int maxIterations, double epsilon)
 {
-    CoreSolution s;
-    s.model = start;
-    normalizeGauge(s.model);
-    s.objective = coreObjective(h, w, s.model);
-    s.iterations = 0;
-    s.converged = false;
+    CoreSolution s = startingSolution(h, w, start);
     while (s.iterations < maxIterations)
     {
         CoreModel next = s.model;

@@ -122,12 +122,7 @@ Eigen::VectorXd coreGradient(const std::vector<Vector9d>& h, const std::vector<C
 CoreSolution solveCoreLM(const std::vector<Vector9d>& h, const std::vector<ColumnWeight>& w,
                          const CoreModel& start, int maxIterations, double epsilon)
 {
-    CoreSolution s;
-    s.model = start;
-    normalizeGauge(s.model);
-    s.objective = coreObjective(h, w, s.model);
-    s.iterations = 0;
-    s.converged = false;
+    CoreSolution s = startingSolution(h, w, start);
     double lambda = 1e-4;
     NormalEquations ne = linearize(h, w, s.model);
     while (s.iterations < maxIterations)

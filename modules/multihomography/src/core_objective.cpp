@@ -122,4 +122,16 @@ CoreModel initialModel(const std::vector<Vector9d>& h, const Eigen::Vector3d& t0
     return m;
 }
 
+CoreSolution startingSolution(const std::vector<Vector9d>& h, const std::vector<ColumnWeight>& w,
+                              const CoreModel& start)
+{
+    CoreSolution s;
+    s.model = start;
+    normalizeGauge(s.model);
+    s.objective = coreObjective(h, w, s.model);
+    s.iterations = 0;
+    s.converged = false;
+    return s;
+}
+
 }}} // namespace cv::multihomography::detail

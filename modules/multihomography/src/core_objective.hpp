@@ -63,6 +63,10 @@ struct CoreSolution
     bool converged;
 };
 
+//! The solution before any iteration: `start` in its gauge, with its objective.
+CoreSolution startingSolution(const std::vector<Vector9d>& h, const std::vector<ColumnWeight>& w,
+                              const CoreModel& start);
+
 /** The Core algorithm (9)-(10): alternately the weighted least-squares solutions for t, v, u,
 d, each given the other three, so that (8) never increases; stops when the absolute change of
 (8) over a sweep is below `epsilon` or after `maxIterations` sweeps. */
