@@ -157,14 +157,16 @@ struct CV_EXPORTS_W_SIMPLE RefineHomographiesReport
     //! Objective (8) reached from each initialization (-1 when that one did not run).
     CV_PROP_RW double objectiveFromHomographies;
     CV_PROP_RW double objectiveFromEpipole;
-    //! Per-plane noise estimate \f$\hat\sigma_i\f$ (pixels) from the DLT residuals: the Sampson
-    //! error of the plane's DLT homography over \f$2 p_i - 8\f$ degrees of freedom.
+    //! Per-plane noise estimate \f$\hat\sigma_i\f$ (pixels): the square root of the plane's
+    //! minimal Sampson error (its DLT refined by iteratively reweighted DLT) over \f$2 p_i - 8\f$
+    //! degrees of freedom; planes with exactly 4 points get the pooled estimate of the others.
     CV_PROP_RW std::vector<double> sigmas;
     //! Per-plane 9x9 CV_64F first-order covariance of the returned homography (row-major
     //! vectorization, scaled as returned, h33 = 1), given the estimated subspace.
     CV_PROP_RW std::vector<Mat> covariances;
     //! Per plane, how much the subspace costs it: the increase of its Sampson error from its
-    //! own DLT to the subspace-constrained homography, over \f$\hat\sigma_i^2\f$. About
+    //! own minimum (see `sigmas`) to the subspace-constrained homography, over
+    //! \f$\hat\sigma_i^2\f$. About
     //! \f$\chi^2_5\f$ (mean 5) when the shared-motion model holds; much larger values mean the
     //! plane does not share the motion of the others (or is mislabelled). Empty for DLT and RANK4.
     CV_PROP_RW std::vector<double> planeConsistency;
@@ -189,11 +191,23 @@ CV_32F/CV_64F Mat, or a std::vector<Point2f> / std::vector<Point2d>, N >= 4.
 
 The SUBSPACE method (the default) follows Sect. 4.2 of @cite ChenSuter2009:
 1. joint normalization \f$T, T'\f$ of all planes' points (13);
-2. normalized DLT of every plane (11)-(12), its first-order covariance and noise level
-   @cite ChenSuter2008;
-3. the translation \f$t\f$ from the homographies (Sect. 3.2.1) and/or from the fundamental matrix;
+2. normalized DLT of every plane (11)-(12) (each plane normalized on its own, where the DLT is
+   well conditioned, then expressed in the joint frame), its first-order covariance and noise
+   level @cite ChenSuter2008;
+3. the translation \f$t\f$ from the homographies (Sect. 3.2.1: \f$M\f$ of Appendix A from the
+   pairs of at most 5 planes, those with the smallest covariance, so that its size stays bounded;
+   its null space by the \f$C_M\f$-weighted rank-3 approximation of Appendix E, computed on the
+   Grassmann manifold @cite Manton2003) and/or the epipole of the fundamental matrix;
 4. minimization of (8) from each initialization, keeping the lower objective;
 5. DLT of every plane constrained to the subspace \f$[u, U_t]\f$ (15)-(16), denormalization (14).
+
+Beyond the paper, the result is checked plane by plane (RefineHomographiesReport::planeConsistency):
+a plane that fits the subspace much worse than its noise allows has its covariance inflated and
+(8) is solved again (up to 10 times); a plane still inconsistent, or whose constrained homography
+is singular, receives its own DLT homography (status REFINE_HOMOGRAPHIES_INCONSISTENT_PLANE).
+Before all this, a likelihood-ratio test decides whether a single homography explains every
+plane (pure rotation, weak parallax); if so every plane receives it
+(REFINE_HOMOGRAPHIES_SINGLE_HOMOGRAPHY).
 
 Two planes are supported through the epipole initialization alone; the DLT method works for any
 number of planes, RANK4 needs at least 5.
