@@ -12,6 +12,7 @@
 #include "bundle_adjustment.hpp"
 
 #include <algorithm>
+#include <tuple>
 #include <cstdio>
 
 namespace {
@@ -49,13 +50,14 @@ double trimmedMean(std::vector<double> v)
 }
 
 template <typename Estimator>
-Errors errors(double ratio, int seeds, Estimator estimate)
+Errors errors(double ratio, int seeds, Estimator estimate, double sigma = 1.0)
 {
     Errors m;
     for (int seed = 0; seed < seeds; seed++)
     {
         multihomography::SyntheticSceneParams sp;
         sp.ratio = ratio;
+        sp.sigma = sigma;
         const multihomography::SyntheticScene sc = multihomography::generateSyntheticScene(sp, seed);
         const std::vector<Mat> H = estimate(sc);
         for (int k = 0; k < 3; k++)
@@ -162,5 +164,36 @@ TEST_P(MultiHomography_Accuracy, subspace_beats_dlt)
 }
 
 INSTANTIATE_TEST_CASE_P(Ratio, MultiHomography_Accuracy, ::testing::Values(1.0, 5.0));
+
+// The table of the note: DLT against SUBSPACE over sigma and r, 100 scenes a cell. The plain DLT
+// of a small plane under strong noise fails now and then by hundreds of pixels, so the
+// assertion is on the medians; the means are printed too.
+class MultiHomography_AccuracyTable
+    : public ::testing::TestWithParam<std::tuple<double, double> >
+{
+};
+
+TEST_P(MultiHomography_AccuracyTable, subspace_median_below_dlt)
+{
+    const double sigma = std::get<0>(GetParam()), ratio = std::get<1>(GetParam());
+    const int seeds = 100;
+    const Errors dlt = errors(ratio, seeds, [](const multihomography::SyntheticScene& s) {
+        return refine(s, REFINE_HOMOGRAPHIES_DLT, true);
+    }, sigma);
+    const Errors sub = errors(ratio, seeds, [](const multihomography::SyntheticScene& s) {
+        return refine(s, REFINE_HOMOGRAPHIES_SUBSPACE, true);
+    }, sigma);
+    std::printf("table sigma %.1f r %.0f | planes 1-2 DLT %.4f SUB %.4f (mean), %.4f %.4f "
+                "(median) | plane 3 DLT %.4f SUB %.4f (mean), %.4f %.4f (median)\n", sigma, ratio,
+                mean(dlt.planes12), mean(sub.planes12), median(dlt.planes12),
+                median(sub.planes12), mean(dlt.plane3), mean(sub.plane3), median(dlt.plane3),
+                median(sub.plane3));
+    EXPECT_LT(median(sub.planes12), median(dlt.planes12));
+    EXPECT_LT(median(sub.plane3), median(dlt.plane3));
+}
+
+INSTANTIATE_TEST_CASE_P(SigmaRatio, MultiHomography_AccuracyTable,
+                        ::testing::Combine(::testing::Values(0.5, 1.0, 2.5),
+                                           ::testing::Values(1.0, 3.0, 5.0)));
 
 } // namespace
