@@ -166,9 +166,10 @@ struct CV_EXPORTS_W_SIMPLE RefineHomographiesReport
     CV_PROP_RW std::vector<Mat> covariances;
     //! Per plane, how much the subspace costs it: the increase of its Sampson error from its
     //! own minimum (see `sigmas`) to the subspace-constrained homography, over
-    //! \f$\hat\sigma_i^2\f$. About
-    //! \f$\chi^2_5\f$ (mean 5) when the shared-motion model holds; much larger values mean the
-    //! plane does not share the motion of the others (or is mislabelled). Empty for DLT and RANK4.
+    //! \f$\hat\sigma_i^2\f$. Of the order of 5 when the shared-motion model holds
+    //! (\f$\chi^2_5\f$ if the subspace were known exactly; less when the plane itself weighs much
+    //! in the subspace); much larger values mean the plane does not share the motion of the
+    //! others (or is mislabelled). Empty for DLT and RANK4.
     CV_PROP_RW std::vector<double> planeConsistency;
     //! Bit set of cv::RefineHomographiesStatus.
     CV_PROP_RW int status;
