@@ -14,9 +14,7 @@ set -euo pipefail
 REPO_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD_DIR="${REPO_ROOT}/build/cpp"
 OUT_DIR="${REPO_ROOT}/build/sample-output"
-"${REPO_ROOT}/scripts/apt_install.sh" build-essential cmake ninja-build ccache libopencv-dev \
-    libeigen3-dev libceres-dev libgtest-dev
-export CCACHE_DIR="${MULTIHOMOGRAPHY_CACHE:-$HOME/.cache/multihomography}/ccache"
+source "${REPO_ROOT}/scripts/standalone_env.sh"
 
 cmake -S "${REPO_ROOT}" -B "${BUILD_DIR}" -G Ninja -DCMAKE_BUILD_TYPE=Release \
       -DCMAKE_CXX_COMPILER_LAUNCHER=ccache

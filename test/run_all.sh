@@ -12,11 +12,7 @@ set -euo pipefail
 
 REPO_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD_DIR="${REPO_ROOT}/build/cpp"
-CACHE_DIR="${MULTIHOMOGRAPHY_CACHE:-$HOME/.cache/multihomography}"
-export CCACHE_DIR="${CACHE_DIR}/ccache"
-
-"${REPO_ROOT}/scripts/apt_install.sh" build-essential cmake ninja-build ccache libopencv-dev \
-    libeigen3-dev libceres-dev libgtest-dev
+source "${REPO_ROOT}/scripts/standalone_env.sh"
 
 echo "== C++: standalone build and GoogleTest suite"
 cmake -S "${REPO_ROOT}" -B "${BUILD_DIR}" -G Ninja -DCMAKE_BUILD_TYPE=Release \
