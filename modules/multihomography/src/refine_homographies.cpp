@@ -342,7 +342,7 @@ Estimates estimateJointly(const std::vector<PlanePoints>& pixelPlanes,
     CoreSolution best;
     Matrix94d U;
     std::vector<Eigen::MatrixXd> Uown(n);
-    std::vector<SubspaceDltResult> sub(n);
+    std::vector<NullVector> sub(n);
     report.planeConsistency.assign(n, 0.0);
     for (int round = 0;; round++)
     {
@@ -354,7 +354,7 @@ Estimates estimateJointly(const std::vector<PlanePoints>& pixelPlanes,
             const PlaneDlt& p = dlts[i];
             Uown[i] = frameChange(f, p.frame) * U;
             sub[i] = subspaceConstrainedDlt(p.points, Uown[i]);
-            const Vector9d hOwn = Uown[i] * sub[i].null.x;
+            const Vector9d hOwn = Uown[i] * sub[i].x;
             const double excess = sampsonSum(p.points, unvecRowMajor(hOwn), p.frame.s(),
                                              p.frame.sp()) - p.sampson;
             report.planeConsistency[i] = excess / (nl.weightSigma[i] * nl.weightSigma[i]);
@@ -374,7 +374,7 @@ Estimates estimateJointly(const std::vector<PlanePoints>& pixelPlanes,
         // A plane that still fits the subspace far worse than its noise allows after the
         // reweighting (or whose constrained homography is singular) does not share the motion
         // found: it keeps its own DLT, and the status says so.
-        const Eigen::Matrix3d Hown = unvecRowMajor(Uown[i] * sub[i].null.x);
+        const Eigen::Matrix3d Hown = unvecRowMajor(Uown[i] * sub[i].x);
         const Eigen::Vector3d sv = Eigen::JacobiSVD<Eigen::Matrix3d>(Hown).singularValues();
         if (!(sv[2] > 1e-3 * sv[0]) || report.planeConsistency[i] > kThreshold)
         {
@@ -383,10 +383,10 @@ Estimates estimateJointly(const std::vector<PlanePoints>& pixelPlanes,
                              Frame::pixels());
             continue;
         }
-        const Eigen::MatrixXd Cx = nullVectorCovariance(p.points, Uown[i], sub[i].null,
+        const Eigen::MatrixXd Cx = nullVectorCovariance(p.points, Uown[i], sub[i],
                                                         nl.sigma[i], p.frame.s(), p.frame.sp());
         HomographyEstimate e;
-        e.h = U * sub[i].null.x;
+        e.h = U * sub[i].x;
         e.covariance = U * Cx * U.transpose();
         out[i] = inFrame(e, f, Frame::pixels());
     }

@@ -18,12 +18,9 @@ Matrix94d subspaceBasis(const CoreModel& m)
     return qr.householderQ() * Matrix94d::Identity();
 }
 
-SubspaceDltResult subspaceConstrainedDlt(const PlanePoints& plane, const Eigen::MatrixXd& U)
+NullVector subspaceConstrainedDlt(const PlanePoints& plane, const Eigen::MatrixXd& U)
 {
-    SubspaceDltResult r;
-    r.null = leastRightSingularVector(dltDesignMatrix(plane) * U);
-    r.h = (U * r.null.x).normalized();
-    return r;
+    return leastRightSingularVector(dltDesignMatrix(plane) * U);
 }
 
 }}} // namespace cv::multihomography::detail

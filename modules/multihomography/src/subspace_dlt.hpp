@@ -13,13 +13,9 @@ namespace cv { namespace multihomography { namespace detail {
 //! Orthonormal basis of the homography subspace span[u, U_t] of a Core solution.
 Matrix94d subspaceBasis(const CoreModel& m);
 
-//! Subspace-constrained DLT (15)-(16): x = least right singular vector of A U, h = U x (unit).
-struct SubspaceDltResult
-{
-    Vector9d h;
-    NullVector null;  //!< of A U, for nullVectorCovariance with the same U
-};
-SubspaceDltResult subspaceConstrainedDlt(const PlanePoints& plane, const Eigen::MatrixXd& U);
+//! Subspace-constrained DLT (15)-(16): x = least right singular vector of A U, so that
+//! h = U x; the NullVector of A U also feeds nullVectorCovariance with the same U.
+NullVector subspaceConstrainedDlt(const PlanePoints& plane, const Eigen::MatrixXd& U);
 
 }}} // namespace cv::multihomography::detail
 

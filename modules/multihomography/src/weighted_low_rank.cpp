@@ -67,7 +67,6 @@ WeightedNullSpace weightedNullSpace(const Eigen::MatrixXd& Y, const Eigen::Matri
     Eigen::MatrixXd J(e.size(), np);
     for (int it = 0; it < maxIterations; it++)
     {
-        const Eigen::MatrixXd N = pb.basis(delta);
         for (Eigen::Index p = 0; p < np; p++)
         {
             Eigen::VectorXd d = delta;
@@ -101,7 +100,6 @@ WeightedNullSpace weightedNullSpace(const Eigen::MatrixXd& Y, const Eigen::Matri
         out.iterations++;
         if (!improved)
             break;
-        (void)N;
     }
     out.N = pb.basis(delta);
     return out;
