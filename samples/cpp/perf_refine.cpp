@@ -3,7 +3,9 @@
 // of this distribution and at http://opencv.org/license.html.
 
 // Benchmark on the synthetic protocol of Sect. 5.1.1: median time per call and iterations of
-// the solvers of (8). Prints figures; asserts nothing (speed is not tested).
+// the solvers of (8). Prints figures; asserts nothing (speed is not tested). It lives with the
+// samples, not in modules/multihomography/perf/, which OpenCV's build would compile as a
+// ts-based perf test.
 //   perf_refine [scenes=100] [planes=3] [points=20]
 
 #include <opencv2/calib3d.hpp>
