@@ -176,7 +176,7 @@ TEST(MultiHomography_Numerics, appendix_identities)
     }
     // The epipole of F is t as well.
     Eigen::Vector3d te;
-    ASSERT_TRUE(epipoleFromFundamental(sc.planes, te));
+    ASSERT_TRUE(epipoleFromFundamental(concatenatePlanes(sc.planes), te));
     EXPECT_NEAR(std::abs(te.dot(sc.t)), 1.0, 1e-10);
 }
 

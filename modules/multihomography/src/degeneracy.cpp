@@ -14,13 +14,13 @@ double chiSquareQuantile(double dof, double z)
     return dof * c * c * c;
 }
 
-bool singleHomographyExplains(const std::vector<PlanePoints>& planes,
+bool singleHomographyExplains(const std::vector<PlanePoints>& planes, const PlanePoints& all,
                               const std::vector<double>& separateSampson,
                               const std::vector<double>& sigmas, double s, double sp,
-                              DltResult& joint)
+                              DltResult& joint, double& jointSampson)
 {
     const int n = (int)planes.size();
-    joint = estimateDlt(concatenatePlanes(planes));
+    joint = estimateDlt(all);
     const Eigen::Matrix3d H = unvecRowMajor(joint.h);
     double statistic = 0, single = 0;
     bool exact = true;
@@ -34,15 +34,10 @@ bool singleHomographyExplains(const std::vector<PlanePoints>& planes,
             statistic += (si - separateSampson[i]) / (sigmas[i] * sigmas[i]);
         }
     }
+    jointSampson = single;
+    // Rounding level of a Sampson error in pixels^2: coordinates are O(1) after normalization.
     if (exact)
-    {
-        // Rounding level of a Sampson error in pixels^2: coordinates are O(1) after
-        // normalization.
-        int total = 0;
-        for (const PlanePoints& p : planes)
-            total += p.size();
-        return single <= 1e-20 * total / (s * s);
-    }
+        return single <= 1e-20 * all.size() / (s * s);
     return statistic < chiSquareQuantile(8.0 * (n - 1), 3.09);
 }
 

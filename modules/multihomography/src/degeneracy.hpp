@@ -20,12 +20,13 @@ DLT homography and \f$\hat\sigma_i^2\f$ its noise level, under the single-homogr
 \f$\sum_i (S_{1,i} - S_i)/\hat\sigma_i^2\f$ is approximately \f$\chi^2_{8(n-1)}\f$; the
 hypothesis is kept when it is below the 0.999 quantile. Per-plane noise levels keep one noisy
 plane from hiding the disagreement of the others. Noise-free data (all \f$S_i = 0\f$) are single
-when \f$S_{1,i}\f$ vanishes to rounding. `planes` are in the joint frame (scales s, s');
-`joint` receives the DLT of all points. */
-bool singleHomographyExplains(const std::vector<PlanePoints>& planes,
+when \f$S_{1,i}\f$ vanishes to rounding. `planes` are in the joint frame (scales s, s'),
+`all` is their concatenation; `joint` receives the DLT of all points and `jointSampson` its
+Sampson error over all of them. */
+bool singleHomographyExplains(const std::vector<PlanePoints>& planes, const PlanePoints& all,
                               const std::vector<double>& separateSampson,
                               const std::vector<double>& sigmas, double s, double sp,
-                              DltResult& joint);
+                              DltResult& joint, double& jointSampson);
 
 }}} // namespace cv::multihomography::detail
 

@@ -73,15 +73,6 @@ static Matx33d readHomography(InputArrayOfArrays hs, int i)
     return H;
 }
 
-static double transfer2(const Matx33d& H, const Eigen::Vector2d& x, const Eigen::Vector2d& y)
-{
-    const Vec3d p = H * Vec3d(x.x(), x.y(), 1.0);
-    if (p[2] == 0)
-        return DBL_MAX;
-    const double dx = p[0] / p[2] - y.x(), dy = p[1] / p[2] - y.y();
-    return dx * dx + dy * dy;
-}
-
 std::vector<PlanePoints> readPlanes(InputArrayOfArrays srcPoints, InputArrayOfArrays dstPoints,
                                     InputArrayOfArrays masks,
                                     InputArrayOfArrays initialHomographies,
@@ -118,12 +109,13 @@ std::vector<PlanePoints> readPlanes(InputArrayOfArrays srcPoints, InputArrayOfAr
             inlier = readMask(masks, i, count);
         else if (haveH)
         {
-            const Matx33d H = readHomography(initialHomographies, i);
-            const Matx33d Hinv = H.inv();
+            const Matx33d Hc = readHomography(initialHomographies, i);
+            const Eigen::Matrix3d H =
+                Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> >(Hc.val);
+            const Eigen::Matrix3d Hinv = H.inverse();
             const double t2 = inlierThreshold * inlierThreshold;
             for (int j = 0; j < count; j++)
-                inlier[j] = transfer2(H, src.col(j), dst.col(j)) +
-                            transfer2(Hinv, dst.col(j), src.col(j)) < t2;
+                inlier[j] = symmetricTransfer2(H, Hinv, src.col(j), dst.col(j)) < t2;
         }
         int kept = 0;
         for (int j = 0; j < count; j++)

@@ -61,12 +61,6 @@ std::vector<PlanePoints> normalizePlanes(const std::vector<PlanePoints>& planes,
     return out;
 }
 
-Eigen::Matrix3d denormalizeHomography(const Eigen::Matrix3d& Hn, const Eigen::Matrix3d& T,
-                                      const Eigen::Matrix3d& Tp)
-{
-    return Tp.inverse() * Hn * T;
-}
-
 Frame Frame::pixels()
 {
     Frame f;

@@ -23,10 +23,6 @@ bool jointNormalization(const std::vector<PlanePoints>& planes, Eigen::Matrix3d&
 std::vector<PlanePoints> normalizePlanes(const std::vector<PlanePoints>& planes,
                                          const Eigen::Matrix3d& T, const Eigen::Matrix3d& Tp);
 
-//! Denormalization (14): H = T'^-1 Hn T.
-Eigen::Matrix3d denormalizeHomography(const Eigen::Matrix3d& Hn, const Eigen::Matrix3d& T,
-                                      const Eigen::Matrix3d& Tp);
-
 //! The coordinates a homography is expressed in: x_n = T x in view 1, x'_n = T' x' in view 2.
 struct Frame
 {
@@ -36,7 +32,8 @@ struct Frame
     static Frame pixels();
 };
 
-//! K with vec(H_to) = K vec(H_from) for one homography in two frames:
+//! K with vec(H_to) = K vec(H_from) for one homography in two frames (denormalization (14) is
+//! the change to Frame::pixels()):
 //! H_to = T'_to T'_from^-1 H_from T_from T_to^-1.
 Matrix9d frameChange(const Frame& from, const Frame& to);
 

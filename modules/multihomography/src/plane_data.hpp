@@ -42,6 +42,14 @@ inline PlanePoints concatenatePlanes(const std::vector<PlanePoints>& planes)
     return all;
 }
 
+//! Symmetric transfer error of one correspondence: d(x', H x)^2 + d(x, H^-1 x')^2.
+inline double symmetricTransfer2(const Eigen::Matrix3d& H, const Eigen::Matrix3d& Hinv,
+                                 const Eigen::Vector2d& x, const Eigen::Vector2d& xp)
+{
+    return ((H * x.homogeneous()).hnormalized() - xp).squaredNorm() +
+           ((Hinv * xp.homogeneous()).hnormalized() - x).squaredNorm();
+}
+
 //! Row-major vectorization h = vec(H^T) of a 3x3 matrix, the paper's convention.
 inline Vector9d vecRowMajor(const Eigen::Matrix3d& H)
 {

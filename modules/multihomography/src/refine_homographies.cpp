@@ -156,11 +156,7 @@ double rmsSymmetricTransferError(const std::vector<PlanePoints>& planes,
         if (H.determinant() == 0 || !Hi.allFinite())
             return std::numeric_limits<double>::infinity();
         for (int j = 0; j < planes[i].size(); j++)
-        {
-            const Eigen::Vector2d x = planes[i].src.col(j), y = planes[i].dst.col(j);
-            sum += ((H * x.homogeneous()).hnormalized() - y).squaredNorm() +
-                   ((Hi * y.homogeneous()).hnormalized() - x).squaredNorm();
-        }
+            sum += symmetricTransfer2(H, Hi, planes[i].src.col(j), planes[i].dst.col(j));
         count += 2 * planes[i].size();
     }
     return std::sqrt(sum / (double)count);
@@ -205,9 +201,11 @@ const char* statusMessage(int status)
     return "ok";
 }
 
-// Core problem (8) from every available initialization; the lower objective wins.
-CoreSolution solveCore(const std::vector<PlanePoints>& planes, const std::vector<Vector9d>& h,
-                       const std::vector<Matrix9d>& cov, const RefineHomographiesParams& params,
+// Core problem (8) from every available initialization; the lower objective wins. `epipole` is
+// null when that initialization is not wanted or not available; it does not depend on the
+// weights, so the caller computes it once for all reweighting rounds.
+CoreSolution solveCore(const std::vector<Vector9d>& h, const std::vector<Matrix9d>& cov,
+                       const Eigen::Vector3d* epipole, const RefineHomographiesParams& params,
                        RefineHomographiesReport& report)
 {
     const int n = (int)h.size();
@@ -224,14 +222,8 @@ CoreSolution solveCore(const std::vector<PlanePoints>& planes, const std::vector
             report.status |= REFINE_HOMOGRAPHIES_ILL_CONDITIONED_M;
         starts.push_back(std::make_pair((int)REFINE_HOMOGRAPHIES_INIT_HOMOGRAPHIES, te.t));
     }
-    if (params.initialization & REFINE_HOMOGRAPHIES_INIT_EPIPOLE)
-    {
-        Eigen::Vector3d te;
-        if (epipoleFromFundamental(planes, te))
-            starts.push_back(std::make_pair((int)REFINE_HOMOGRAPHIES_INIT_EPIPOLE, te));
-        else
-            report.status |= REFINE_HOMOGRAPHIES_NO_EPIPOLE;
-    }
+    if (epipole)
+        starts.push_back(std::make_pair((int)REFINE_HOMOGRAPHIES_INIT_EPIPOLE, *epipole));
     if (starts.empty())
         CV_Error(Error::StsBadArg, "srcPoints, dstPoints: with 2 planes the translation comes "
                                    "from the fundamental matrix, which these points do not "
@@ -297,13 +289,14 @@ Estimates estimateJointly(const std::vector<PlanePoints>& pixelPlanes,
         separateSampson[i] = dlts[i].sampson;
     }
 
+    const PlanePoints all = concatenatePlanes(planes);
     DltResult joint;
-    if (singleHomographyExplains(planes, separateSampson, nl.sigma, f.s(), f.sp(), joint))
+    double jointSampson = 0;
+    if (singleHomographyExplains(planes, all, separateSampson, nl.sigma, f.s(), f.sp(), joint,
+                                 jointSampson))
     {
-        const PlanePoints all = concatenatePlanes(planes);
         report.status |= REFINE_HOMOGRAPHIES_SINGLE_HOMOGRAPHY;
-        const double sigma = std::sqrt(sampsonSum(all, unvecRowMajor(joint.h), f.s(), f.sp()) /
-                                       std::max(1, 2 * all.size() - 8));
+        const double sigma = std::sqrt(jointSampson / std::max(1, 2 * all.size() - 8));
         return Estimates(n, inFrame(dltEstimate(all, joint, f, sigma), f, Frame::pixels()));
     }
 
@@ -339,14 +332,23 @@ Estimates estimateJointly(const std::vector<PlanePoints>& pixelPlanes,
     // excess, and (8) is solved again (at most kRounds times).
     const int kRounds = 10;
     const double kExpected = 5.0, kThreshold = chiSquareQuantile(5.0, 3.09);
+    Eigen::Vector3d epipole;
+    bool haveEpipole = false;
+    if (params.initialization & REFINE_HOMOGRAPHIES_INIT_EPIPOLE)
+    {
+        haveEpipole = epipoleFromFundamental(all, epipole);
+        if (!haveEpipole)
+            report.status |= REFINE_HOMOGRAPHIES_NO_EPIPOLE;
+    }
     CoreSolution best;
     Matrix94d U;
     std::vector<Eigen::MatrixXd> Uown(n);
     std::vector<NullVector> sub(n);
+    std::vector<Vector9d> hOwn(n);  // the constrained homographies in the planes' frames
     report.planeConsistency.assign(n, 0.0);
     for (int round = 0;; round++)
     {
-        best = solveCore(planes, h, cov, params, report);
+        best = solveCore(h, cov, haveEpipole ? &epipole : nullptr, params, report);
         U = subspaceBasis(best.model);
         double worst = 0;
         for (int i = 0; i < n; i++)
@@ -354,8 +356,8 @@ Estimates estimateJointly(const std::vector<PlanePoints>& pixelPlanes,
             const PlaneDlt& p = dlts[i];
             Uown[i] = frameChange(f, p.frame) * U;
             sub[i] = subspaceConstrainedDlt(p.points, Uown[i]);
-            const Vector9d hOwn = Uown[i] * sub[i].x;
-            const double excess = sampsonSum(p.points, unvecRowMajor(hOwn), p.frame.s(),
+            hOwn[i] = Uown[i] * sub[i].x;
+            const double excess = sampsonSum(p.points, unvecRowMajor(hOwn[i]), p.frame.s(),
                                              p.frame.sp()) - p.sampson;
             report.planeConsistency[i] = excess / (nl.weightSigma[i] * nl.weightSigma[i]);
             worst = std::max(worst, report.planeConsistency[i]);
@@ -374,8 +376,8 @@ Estimates estimateJointly(const std::vector<PlanePoints>& pixelPlanes,
         // A plane that still fits the subspace far worse than its noise allows after the
         // reweighting (or whose constrained homography is singular) does not share the motion
         // found: it keeps its own DLT, and the status says so.
-        const Eigen::Matrix3d Hown = unvecRowMajor(Uown[i] * sub[i].x);
-        const Eigen::Vector3d sv = Eigen::JacobiSVD<Eigen::Matrix3d>(Hown).singularValues();
+        const Eigen::Vector3d sv =
+            Eigen::JacobiSVD<Eigen::Matrix3d>(unvecRowMajor(hOwn[i])).singularValues();
         if (!(sv[2] > 1e-3 * sv[0]) || report.planeConsistency[i] > kThreshold)
         {
             report.status |= REFINE_HOMOGRAPHIES_INCONSISTENT_PLANE;

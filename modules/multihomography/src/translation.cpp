@@ -142,9 +142,8 @@ TranslationEstimate translationFromHomographies(const std::vector<Vector9d>& h,
     return out;
 }
 
-bool epipoleFromFundamental(const std::vector<PlanePoints>& planes, Eigen::Vector3d& t)
+bool epipoleFromFundamental(const PlanePoints& all, Eigen::Vector3d& t)
 {
-    const PlanePoints all = concatenatePlanes(planes);
     const int total = all.size();
     if (total < 8)
         return false;

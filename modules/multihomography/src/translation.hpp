@@ -50,7 +50,7 @@ TranslationEstimate translationFromHomographies(const std::vector<Vector9d>& h,
 correspondences by the 8-point algorithm with rank-2 enforcement (points already jointly
 normalized, so this is the normalized 8-point algorithm). Returns false with fewer than 8 points
 or when the 8-point system has more than a one-dimensional null space. */
-bool epipoleFromFundamental(const std::vector<PlanePoints>& planes, Eigen::Vector3d& t);
+bool epipoleFromFundamental(const PlanePoints& all, Eigen::Vector3d& t);
 
 }}} // namespace cv::multihomography::detail
 
