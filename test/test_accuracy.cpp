@@ -23,6 +23,7 @@ using namespace cv;
 struct Errors
 {
     std::vector<double> planes12, plane3;
+    std::vector<double> perPlane[3];
     int singular = 0;  // estimates homographyErrorIndex rejects (left out of the statistics)
 };
 
@@ -64,8 +65,10 @@ Errors errors(double ratio, int seeds, Estimator estimate, double sigma = 1.0)
         {
             try
             {
-                (k == 2 ? m.plane3 : m.planes12).push_back(
-                    multihomography::homographyErrorIndex(H[k], sc.cleanSrc[k], sc.cleanDst[k]));
+                const double e =
+                    multihomography::homographyErrorIndex(H[k], sc.cleanSrc[k], sc.cleanDst[k]);
+                (k == 2 ? m.plane3 : m.planes12).push_back(e);
+                m.perPlane[k].push_back(e);
             }
             catch (const cv::Exception&)
             {
@@ -195,5 +198,66 @@ TEST_P(MultiHomography_AccuracyTable, subspace_median_below_dlt)
 INSTANTIATE_TEST_CASE_P(SigmaRatio, MultiHomography_AccuracyTable,
                         ::testing::Combine(::testing::Values(0.5, 1.0, 2.5),
                                            ::testing::Values(1.0, 3.0, 5.0)));
+
+// BUNDLE (18) and (17) from SUBSPACE and the ML refinement against the DLT, sigma = 1.
+std::vector<Mat> refineBy(const multihomography::SyntheticScene& sc, int method, int objective)
+{
+    RefineHomographiesParams p;
+    p.method = method;
+    p.bundleObjective = objective;
+    std::vector<Mat> H;
+    refineHomographies(sc.srcPoints, sc.dstPoints, H, p);
+    return H;
+}
+
+class MultiHomography_RefinementAccuracy : public ::testing::TestWithParam<double>
+{
+};
+
+TEST_P(MultiHomography_RefinementAccuracy, bundle_and_ml_against_dlt)
+{
+    const double ratio = GetParam();
+    const int seeds = 200;
+    const Errors dlt = errors(ratio, seeds, [](const multihomography::SyntheticScene& s) {
+        return refine(s, REFINE_HOMOGRAPHIES_DLT, true);
+    });
+    const Errors ba0 = errors(ratio, seeds, [](const multihomography::SyntheticScene& s) {
+        return refineBy(s, REFINE_HOMOGRAPHIES_BUNDLE, REFINE_HOMOGRAPHIES_TRANSFER_WEIGHTED);
+    });
+    const Errors ba1 = errors(ratio, seeds, [](const multihomography::SyntheticScene& s) {
+        return refineBy(s, REFINE_HOMOGRAPHIES_BUNDLE, REFINE_HOMOGRAPHIES_TRANSFER);
+    });
+    const Errors ml = errors(ratio, seeds, [](const multihomography::SyntheticScene& s) {
+        return refineBy(s, REFINE_HOMOGRAPHIES_ML, 0);
+    });
+    std::printf("sigma 1, r %.0f, %d scenes, error index (20):\n", ratio, seeds);
+    print("DLT", dlt);
+    print("BA-pro-0", ba0);
+    print("BA-pro-1", ba1);
+    print("ML", ml);
+    const auto all = [](const Errors& e) { return (mean(e.planes12) * 2 + mean(e.plane3)) / 3; };
+    std::printf("  mean over all planes: DLT %.4f BA-pro-0 %.4f ML %.4f (ML %.1f%% below "
+                "BA-pro-0)\n", all(dlt), all(ba0), all(ml), 100 * (1 - all(ml) / all(ba0)));
+    EXPECT_EQ(ba0.singular + ba1.singular + ml.singular, 0);
+    if (ratio == 1 || ratio == 5)
+        for (int k = 0; k < 3; k++)
+            EXPECT_LT(mean(ba0.perPlane[k]), mean(dlt.perPlane[k])) << "plane " << k + 1;
+    // The paper's observation (a): (17) lets the noisy plane pull the motion, and planes 1-2
+    // end up worse than their own DLT. Here at r = 5; at r = 3 they are still better (printed).
+    if (ratio == 5)
+        EXPECT_GT(mean(ba1.planes12), mean(dlt.planes12));
+    // The ML refinement is NOT more accurate than BA (18) here (see the printed means); what
+    // holds is that it beats the DLT, in mean on planes 1-2 and in median on every plane.
+    EXPECT_LT(mean(ml.planes12), mean(dlt.planes12));
+    EXPECT_LT(median(ml.planes12), median(dlt.planes12));
+    EXPECT_LT(median(ml.plane3), median(dlt.plane3));
+    std::printf("  ML vs BA-pro-0: planes 1-2 mean %+.1f%%, median %+.1f%%; plane 3 median "
+                "%+.1f%%\n", 100 * (mean(ml.planes12) / mean(ba0.planes12) - 1),
+                100 * (median(ml.planes12) / median(ba0.planes12) - 1),
+                100 * (median(ml.plane3) / median(ba0.plane3) - 1));
+}
+
+INSTANTIATE_TEST_CASE_P(Ratio, MultiHomography_RefinementAccuracy,
+                        ::testing::Values(1.0, 3.0, 5.0));
 
 } // namespace

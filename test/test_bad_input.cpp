@@ -283,7 +283,7 @@ TEST(MultiHomography_BadInput, method_and_plane_count)
 TEST(MultiHomography_BadInput, params)
 {
     const SyntheticScene sc = scene();
-    const int methods[] = {-1, 3, 4, 100};
+    const int methods[] = {-1, 5, 100};
     for (int m : methods)
         EXPECT_REJECTED(run(sc.srcPoints, sc.dstPoints, withMethod(m)), "params.method");
     const int inits[] = {0, 4, -1, 7};

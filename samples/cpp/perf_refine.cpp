@@ -2,73 +2,489 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
-// Benchmark on the synthetic protocol of Sect. 5.1.1: median time per call and iterations of
-// the solvers of (8). Prints figures; asserts nothing (speed is not tested). It lives with the
-// samples, not in modules/multihomography/perf/, which OpenCV's build would compile as a
-// ts-based perf test.
-//   perf_refine [scenes=100] [planes=3] [points=20]
+// Benchmark of cv::refineHomographies: for n planes and p points per plane, the median time of
+//   n calls of findHomography(method 0), DLT, SUBSPACE, BUNDLE from DLT, BUNDLE from SUBSPACE
+//   and ML,
+// each as a ratio to the n x findHomography figure, the median iterations (SUBSPACE: solver of
+// (8); BUNDLE, ML: Levenberg-Marquardt) and SUBSPACE's time per plane, then the targets:
+//   (1) SUBSPACE at least 10x faster than BUNDLE from DLT at n = 3, 20 points;
+//   (2) SUBSPACE's time growing at most linearly in n;
+//   (3) BUNDLE from SUBSPACE needing fewer iterations than BUNDLE from DLT.
+// Prints figures only; asserts nothing (speed is not tested). A variant that raises
+// cv::Exception (e.g. a method not implemented yet) is shown as n/a. It lives with the samples,
+// not in modules/multihomography/perf/, which OpenCV's build would compile as a ts perf test.
+//
+// Usage: perf_refine [--repeats=51] [--budget=12] [--planes=3,5,10,30,100] [--points=20,100,1000]
+//                    [--quick]
+//   --repeats  scenes (seeds 0, 1, ...) per cell at most;
+//   --budget   seconds per cell: a cell stops after at least 3 scenes once it has used the
+//              budget, after 1 once it has used 3 budgets (the table prints the count);
+//   --quick    smoke run: n in {3, 5}, 20 and 100 points, 11 scenes, 1 s budget (given options
+//              override it).
+//
+// Scenes: generateSyntheticScene (Sect. 5.1.1) redraws all planes while one hides another and
+// gives up beyond about 5 planes, so the benchmark draws its own: n transparent random planes,
+// each seen in a patch of the first image, in front of two cameras; see makeScene.
 
 #include <opencv2/calib3d.hpp>
+#include <opencv2/core.hpp>
 #include <opencv2/multihomography.hpp>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
-#include <cstdlib>
+#include <limits>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
 
 using namespace cv;
 
-static double median(std::vector<double> v)
+namespace {
+
+const char* const kKeys =
+    "{help h usage ? | | print this help }"
+    "{repeats        | | scenes per cell at most (51; --quick: 11) }"
+    "{budget         | | seconds per cell, at least 3 scenes (12; --quick: 1) }"
+    "{planes         | | numbers of planes, >= 3 (3,5,10,30,100; --quick: 3,5) }"
+    "{points         | | points per plane, >= 8 (20,100,1000; --quick: 20,100) }"
+    "{quick          | | smoke run }";
+
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+const double kSigma = 1.0;        // noise, pixels
+const double kFocal = 500.0;      // pixels
+const double kHalfImage = 256.0;  // the first image spans (-256, 256)^2 pixels
+const double kMaxPatch = 96.0;    // largest half-size of a plane's patch in it, pixels
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t0)
 {
-    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-    return v[v.size() / 2];
+    return std::chrono::duration<double>(Clock::now() - t0).count();
 }
+
+struct Scene
+{
+    std::vector<Mat> src, dst;  // per plane, Nx2 CV_64F
+};
+
+// A seeded scene of n planes. Camera 1 is K[I|0], K = diag(f, f, 1); camera 2 maps a point to
+// R(X - C), with R a rotation of up to ~5 degrees and C a baseline of 2-5 units, mostly lateral.
+// Plane k passes at depth U(30, 50) through the centre of a square patch of the first image
+// (centre U(-160, 160)^2, half-size U(64, 96) px, inside the image), its normal tilted by
+// U(0, 50) degrees from the optical axis. Its points are drawn uniformly in the patch (redrawn
+// where their depth is not within 0.5-2 times the centre's) and projected into camera 2 (not
+// clipped). Gaussian noise of kSigma on both coordinates in both views. The planes are
+// transparent: none hides another.
+Scene makeScene(int n, int points, int seed)
+{
+    std::seed_seq seq{seed, n, points};
+    std::mt19937_64 rng(seq);
+    auto uniform = [&rng](double a, double b) {
+        return std::uniform_real_distribution<double>(a, b)(rng);
+    };
+    std::normal_distribution<double> noise(0.0, kSigma);
+
+    Matx33d R;
+    Rodrigues(Vec3d(uniform(-0.05, 0.05), uniform(-0.05, 0.05), uniform(-0.05, 0.05)), R);
+    const Vec3d C = normalize(Vec3d(uniform(-1, 1), uniform(-1, 1), uniform(-0.3, 0.3))) *
+                    uniform(2, 5);
+    Scene sc;
+    for (int k = 0; k < n; k++)
+    {
+        const double c = kHalfImage - kMaxPatch;
+        const double cx = uniform(-c, c), cy = uniform(-c, c), half = uniform(64, kMaxPatch);
+        const double depth0 = uniform(30, 50), tilt = uniform(0, 50) * CV_PI / 180,
+                     azimuth = uniform(0, 2 * CV_PI);
+        const Vec3d normal(std::sin(tilt) * std::cos(azimuth),
+                           std::sin(tilt) * std::sin(azimuth), std::cos(tilt));
+        const double offset = normal.dot(Vec3d(cx / kFocal, cy / kFocal, 1) * depth0);
+        Mat src(points, 2, CV_64F), dst(points, 2, CV_64F);
+        for (int j = 0; j < points;)
+        {
+            const Vec3d ray((cx + uniform(-half, half)) / kFocal,
+                            (cy + uniform(-half, half)) / kFocal, 1);
+            const double depth = offset / normal.dot(ray);
+            if (!(depth > 0.5 * depth0 && depth < 2 * depth0))
+                continue;
+            const Vec3d x2 = R * (ray * depth - C);
+            src.at<double>(j, 0) = kFocal * ray[0] + noise(rng);
+            src.at<double>(j, 1) = kFocal * ray[1] + noise(rng);
+            dst.at<double>(j, 0) = kFocal * x2[0] / x2[2] + noise(rng);
+            dst.at<double>(j, 1) = kFocal * x2[1] / x2[2] + noise(rng);
+            j++;
+        }
+        sc.src.push_back(src);
+        sc.dst.push_back(dst);
+    }
+    return sc;
+}
+
+enum Iterations
+{
+    ITS_NONE,
+    ITS_SOLVER,      // RefineHomographiesReport::iterations
+    ITS_REFINEMENT   // RefineHomographiesReport::refinementIterations
+};
+
+struct Variant
+{
+    const char* column;  // table heading
+    const char* name;
+    int method;          // -1: findHomography(method 0) on every plane
+    int start;           // RefineHomographiesParams::refinementStart
+    Iterations its;
+};
+
+const Variant kVariants[] = {
+    {"findH x n", "n x findHomography(method 0)", -1, 0, ITS_NONE},
+    {"DLT", "DLT", REFINE_HOMOGRAPHIES_DLT, 0, ITS_NONE},
+    {"SUBSPACE", "SUBSPACE", REFINE_HOMOGRAPHIES_SUBSPACE, 0, ITS_SOLVER},
+    {"BA<-DLT", "BUNDLE from DLT", REFINE_HOMOGRAPHIES_BUNDLE, REFINE_HOMOGRAPHIES_START_DLT,
+     ITS_REFINEMENT},
+    {"BA<-SUB", "BUNDLE from SUBSPACE", REFINE_HOMOGRAPHIES_BUNDLE,
+     REFINE_HOMOGRAPHIES_START_SUBSPACE, ITS_REFINEMENT},
+    {"ML", "ML", REFINE_HOMOGRAPHIES_ML, REFINE_HOMOGRAPHIES_START_SUBSPACE, ITS_REFINEMENT},
+};
+enum { V_FINDH, V_DLT, V_SUBSPACE, V_BA_DLT, V_BA_SUB, V_ML, V_COUNT };
+
+struct Run
+{
+    double ms, its;
+    int status;
+};
+
+// Times one variant on one scene; lets the estimator's exceptions through.
+Run runVariant(const Variant& v, const Scene& sc)
+{
+    RefineHomographiesParams params;
+    if (v.method >= 0)
+    {
+        params.method = v.method;
+        params.refinementStart = v.start;
+    }
+    RefineHomographiesReport report;
+    std::vector<Mat> H;
+    const Clock::time_point t0 = Clock::now();
+    if (v.method < 0)
+        for (size_t k = 0; k < sc.src.size(); k++)
+            H.push_back(findHomography(sc.src[k], sc.dst[k], 0));
+    else
+        refineHomographies(sc.src, sc.dst, H, report, params);
+    const double ms = 1e3 * secondsSince(t0);
+    const double its = v.its == ITS_SOLVER       ? report.iterations
+                       : v.its == ITS_REFINEMENT ? report.refinementIterations
+                                                 : kNaN;
+    return {ms, its, v.method >= 0 ? report.status : 0};
+}
+
+double median(std::vector<double> v)
+{
+    if (v.empty())
+        return kNaN;
+    const size_t m = v.size() / 2;
+    std::nth_element(v.begin(), v.begin() + m, v.end());
+    if (v.size() % 2)
+        return v[m];
+    return 0.5 * (v[m] + *std::max_element(v.begin(), v.begin() + m));
+}
+
+struct Series
+{
+    std::vector<double> ms, its;
+    int failures = 0;
+    std::string error;  // the first one
+    double ms50() const { return median(ms); }
+    double its50() const { return median(its); }
+};
+
+struct Cell
+{
+    int n = 0, points = 0, repeats = 0;
+    int subspaceFlagged = 0, subspaceFlags = 0;  // SUBSPACE runs with a nonzero status, their OR
+    Series s[V_COUNT];
+};
+
+struct Options
+{
+    int repeats;
+    double budget;
+    std::vector<int> planes, points;
+};
+
+Cell measureCell(int n, int points, const Options& o)
+{
+    Cell c;
+    c.n = n;
+    c.points = points;
+    const Clock::time_point t0 = Clock::now();
+    for (int r = 0; r < o.repeats; r++)
+    {
+        const double used = secondsSince(t0);
+        if ((r >= 3 && used >= o.budget) || (r >= 1 && used >= 3 * o.budget))
+            break;
+        const Scene sc = makeScene(n, points, r);
+        for (int k = 0; k < V_COUNT; k++)
+        {
+            Series& s = c.s[k];
+            try
+            {
+                const Run run = runVariant(kVariants[k], sc);
+                s.ms.push_back(run.ms);
+                if (!std::isnan(run.its))
+                    s.its.push_back(run.its);
+                if (k == V_SUBSPACE && run.status != REFINE_HOMOGRAPHIES_OK)
+                {
+                    c.subspaceFlagged++;
+                    c.subspaceFlags |= run.status;
+                }
+            }
+            catch (const cv::Exception& e)
+            {
+                if (s.failures++ == 0)
+                    s.error = e.err;
+            }
+        }
+        c.repeats = r + 1;
+    }
+    return c;
+}
+
+// A table entry: v printed with fmt, or n/a.
+std::string text(double v, const char* fmt)
+{
+    return std::isnan(v) ? "n/a" : cv::format(fmt, v);
+}
+
+void printTables(const std::vector<Cell>& cells, int points)
+{
+    std::printf("\n%d points per plane: median time, n x findHomography in ms, the others as "
+                "ratios to it\n%5s %5s", points, "n", "reps");
+    for (const Variant& v : kVariants)
+        std::printf(" %10s", v.column);
+    std::printf("\n");
+    bool partial = false;
+    for (const Cell& c : cells)
+    {
+        if (c.points != points)
+            continue;
+        const double base = c.s[V_FINDH].ms50();
+        std::printf("%5d %5d", c.n, c.repeats);
+        for (int k = 0; k < V_COUNT; k++)
+        {
+            const Series& s = c.s[k];
+            const bool some = s.failures && !s.ms.empty();
+            partial = partial || some;
+            const std::string entry = k == V_FINDH ? text(base, "%.3f")
+                                                   : text(s.ms50() / base, "%.2f");
+            std::printf(" %10s", (entry + (some ? "*" : "")).c_str());
+        }
+        std::printf("\n");
+    }
+    if (partial)
+        std::printf("* some runs raised cv::Exception (see the notes): median of the others\n");
+    std::printf("%d points per plane: median iterations; SUBSPACE: median time, per plane, runs "
+                "with a nonzero status (OR of the flags)\n%5s", points, "n");
+    for (const Variant& v : kVariants)
+        if (v.its != ITS_NONE)
+            std::printf(" %10s", v.column);
+    std::printf(" %10s %10s  %s\n", "SUB ms", "SUB ms/n", "status");
+    for (const Cell& c : cells)
+    {
+        if (c.points != points)
+            continue;
+        std::printf("%5d", c.n);
+        for (int k = 0; k < V_COUNT; k++)
+            if (kVariants[k].its != ITS_NONE)
+                std::printf(" %10s", text(c.s[k].its50(), "%.0f").c_str());
+        const double ms = c.s[V_SUBSPACE].ms50();
+        std::printf(" %10s %10s  %d of %d (0x%x)\n", text(ms, "%.3f").c_str(),
+                    text(ms / c.n, "%.4f").c_str(), c.subspaceFlagged,
+                    (int)c.s[V_SUBSPACE].ms.size(), c.subspaceFlags);
+    }
+    std::fflush(stdout);
+}
+
+const char* verdict(bool met)
+{
+    return met ? "met" : "NOT met";
+}
+
+const Cell* findCell(const std::vector<Cell>& cells, int n, int points)
+{
+    for (const Cell& c : cells)
+        if (c.n == n && c.points == points)
+            return &c;
+    return nullptr;
+}
+
+void printTargets(const std::vector<Cell>& cells, const Options& o)
+{
+    std::printf("\ntargets\n");
+    // (1) the ratio of the medians at n = 3, 20 points
+    const Cell* c3 = findCell(cells, 3, 20);
+    const double speedup = c3 ? c3->s[V_BA_DLT].ms50() / c3->s[V_SUBSPACE].ms50() : kNaN;
+    std::printf("(1) SUBSPACE >= 10x faster than BUNDLE from DLT at n = 3, 20 points: ");
+    if (std::isnan(speedup))
+        std::printf("not measured\n");
+    else
+        std::printf("%.3f ms / %.3f ms = %.1fx: %s\n", c3->s[V_BA_DLT].ms50(),
+                    c3->s[V_SUBSPACE].ms50(), speedup, verdict(speedup >= 10));
+    // (2) log-log slope of the median SUBSPACE time between consecutive n
+    const double maxSlope = 1.15;
+    std::printf("(2) SUBSPACE time at most linear in n (every log-log slope between consecutive "
+                "n <= %.2f):\n", maxSlope);
+    bool linear = true, measured = false;
+    for (int p : o.points)
+    {
+        std::ostringstream line;
+        const Cell* prev = nullptr;
+        for (int n : o.planes)
+        {
+            const Cell* c = findCell(cells, n, p);
+            if (!c || c->s[V_SUBSPACE].ms.empty())
+                continue;
+            if (prev)
+            {
+                const double slope = std::log(c->s[V_SUBSPACE].ms50() /
+                                              prev->s[V_SUBSPACE].ms50()) /
+                                     std::log((double)c->n / prev->n);
+                line << cv::format("  %d->%d: %.2f", prev->n, c->n, slope);
+                linear = linear && slope <= maxSlope;
+                measured = true;
+            }
+            prev = c;
+        }
+        std::printf("    %4d points:%s\n", p, line.str().empty() ? "  not measured"
+                                                                  : line.str().c_str());
+    }
+    std::printf("    %s\n", measured ? verdict(linear) : "not measured");
+    // (3) the medians of every cell where both ran
+    int fewer = 0, equal = 0, compared = 0;
+    double sum[V_COUNT] = {}, count[V_COUNT] = {};
+    std::ostringstream worse;
+    for (const Cell& c : cells)
+    {
+        for (int k : {V_BA_DLT, V_BA_SUB})
+            for (double its : c.s[k].its)
+            {
+                sum[k] += its;
+                count[k]++;
+            }
+        const double fromDlt = c.s[V_BA_DLT].its50(), fromSub = c.s[V_BA_SUB].its50();
+        if (std::isnan(fromDlt) || std::isnan(fromSub))
+            continue;
+        compared++;
+        fewer += fromSub < fromDlt;
+        equal += fromSub == fromDlt;
+        if (!(fromSub < fromDlt))
+            worse << cv::format(" (n %d, %d points: %.0f vs %.0f)", c.n, c.points, fromSub,
+                                fromDlt);
+    }
+    std::printf("(3) BUNDLE from SUBSPACE needs fewer iterations than from DLT (median, every "
+                "cell): ");
+    if (!compared)
+        std::printf("not measured\n");
+    else
+        std::printf("fewer in %d of %d cells, equal in %d%s%s: %s\n    mean over all runs: "
+                    "%.2f from SUBSPACE, %.2f from DLT\n", fewer, compared, equal,
+                    worse.str().empty() ? "" : "; not fewer in", worse.str().c_str(),
+                    verdict(fewer == compared), sum[V_BA_SUB] / count[V_BA_SUB],
+                    sum[V_BA_DLT] / count[V_BA_DLT]);
+}
+
+void printNotes(const std::vector<Cell>& cells)
+{
+    std::printf("\nnotes\n");
+    int flagged = 0, flags = 0, runs = 0;
+    for (const Cell& c : cells)
+    {
+        flagged += c.subspaceFlagged;
+        flags |= c.subspaceFlags;
+        runs += c.repeats;
+    }
+    for (int k = 0; k < V_COUNT; k++)
+    {
+        int failures = 0;
+        std::string error;
+        for (const Cell& c : cells)
+        {
+            failures += c.s[k].failures;
+            if (error.empty())
+                error = c.s[k].error;
+        }
+        if (failures)
+            std::printf("%s raised cv::Exception in %d of %d runs, first: %s\n",
+                        kVariants[k].name, failures, runs, error.c_str());
+    }
+    std::printf("SUBSPACE reported a nonzero status in %d of %d runs (flags seen: 0x%x)\n",
+                flagged, runs, flags);
+}
+
+std::vector<int> parseList(const String& s)
+{
+    std::vector<int> out;
+    std::istringstream in(s);
+    for (std::string item; std::getline(in, item, ',');)
+        out.push_back(std::stoi(item));
+    return out;
+}
+
+} // namespace
 
 int main(int argc, char** argv)
 {
-    const int scenes = argc > 1 ? std::atoi(argv[1]) : 100;
-    multihomography::SyntheticSceneParams sp;
-    sp.numPlanes = argc > 2 ? std::atoi(argv[2]) : 3;
-    sp.pointsPerPlane = argc > 3 ? std::atoi(argv[3]) : 20;
-    struct Variant
+    CommandLineParser parser(argc, argv, kKeys);
+    parser.about("Benchmark of cv::refineHomographies (prints figures, asserts nothing)");
+    if (parser.has("help"))
     {
-        const char* name;
-        int method, solver;
-    };
-    const Variant variants[] = {
-        {"findHomography x n", -1, 0},
-        {"DLT", REFINE_HOMOGRAPHIES_DLT, 0},
-        {"SUBSPACE (LM)", REFINE_HOMOGRAPHIES_SUBSPACE, REFINE_HOMOGRAPHIES_SOLVER_LM},
-        {"SUBSPACE (alternation)", REFINE_HOMOGRAPHIES_SUBSPACE,
-         REFINE_HOMOGRAPHIES_SOLVER_ALTERNATION},
-    };
-    std::printf("%d scenes, %d planes x %d points, sigma 1\n", scenes, sp.numPlanes,
-                sp.pointsPerPlane);
-    std::printf("%-24s %12s %12s %12s\n", "method", "median ms", "median its", "max its");
-    for (const Variant& v : variants)
-    {
-        std::vector<double> ms, its;
-        for (int seed = 0; seed < scenes; seed++)
-        {
-            const multihomography::SyntheticScene sc = multihomography::generateSyntheticScene(sp,
-                                                                                              seed);
-            RefineHomographiesParams p;
-            p.method = std::max(v.method, 0);
-            p.solver = v.solver;
-            RefineHomographiesReport rep;
-            std::vector<Mat> H;
-            const auto t0 = std::chrono::steady_clock::now();
-            if (v.method < 0)
-                for (size_t k = 0; k < sc.srcPoints.size(); k++)
-                    H.push_back(findHomography(sc.srcPoints[k], sc.dstPoints[k], 0));
-            else
-                refineHomographies(sc.srcPoints, sc.dstPoints, H, rep, p);
-            ms.push_back(1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                                             t0).count());
-            its.push_back(rep.iterations);
-        }
-        std::printf("%-24s %12.3f %12.0f %12.0f\n", v.name, median(ms), median(its),
-                    *std::max_element(its.begin(), its.end()));
+        parser.printMessage();
+        return 0;
     }
+    const bool quick = parser.has("quick");
+    // The option given, else the default of the mode.
+    auto option = [&](const char* key, const char* full, const char* smoke) {
+        return parser.has(key) ? parser.get<String>(key) : String(quick ? smoke : full);
+    };
+    Options o{0, 0, {}, {}};
+    bool valid = parser.check();
+    try
+    {
+        o.repeats = std::stoi(option("repeats", "51", "11"));
+        o.budget = std::stod(option("budget", "12", "1"));
+        o.planes = parseList(option("planes", "3,5,10,30,100", "3,5"));
+        o.points = parseList(option("points", "20,100,1000", "20,100"));
+    }
+    catch (const std::exception&)  // std::stoi, std::stod
+    {
+        valid = false;
+    }
+    if (!valid || o.repeats < 1 || !(o.budget > 0) || o.planes.empty() || o.points.empty() ||
+        *std::min_element(o.planes.begin(), o.planes.end()) < 3 ||
+        *std::min_element(o.points.begin(), o.points.end()) < 8)
+    {
+        parser.printErrors();
+        std::fprintf(stderr, "expected repeats >= 1, budget > 0, planes >= 3, points >= 8\n");
+        return 1;
+    }
+
+    std::printf("perf_refine: local random scenes (see makeScene), first image %.0f px wide, "
+                "f = %.0f px, sigma = %g px;\nmedians over `reps` scenes (at most %d, %g s per "
+                "cell); OpenCV threads: %d\n", 2 * kHalfImage, kFocal, kSigma, o.repeats,
+                o.budget, getNumThreads());
+    measureCell(3, 20, Options{1, o.budget, {}, {}});  // warm-up, discarded
+    std::vector<Cell> cells;
+    const Clock::time_point t0 = Clock::now();
+    for (int p : o.points)
+    {
+        for (int n : o.planes)
+            cells.push_back(measureCell(n, p, o));
+        printTables(cells, p);
+    }
+    printTargets(cells, o);
+    printNotes(cells);
+    std::printf("total %.1f s\n", secondsSince(t0));
     return 0;
 }

@@ -4,8 +4,14 @@
 
 #include "precomp.hpp"
 #include "bundle_adjustment.hpp"
+#include "cost_sampson.hpp"
+#include "cost_transfer.hpp"
 
 #include <ceres/ceres.h>
+#include <ceres/rotation.h>
+#include <Eigen/Eigenvalues>
+#include <Eigen/QR>
+#include <Eigen/SVD>
 
 #include <cmath>
 #include <limits>
@@ -14,99 +20,79 @@ namespace cv { namespace multihomography { namespace detail {
 
 namespace {
 
-// Hartley normalization x_n = scale (x - center): centroid 0, mean distance sqrt(2).
-struct Similarity
+// H = A + t v^T (A row-major, 9 parameters), then the per-correspondence cost.
+template <class Cost>
+struct GeneralMotionResidual
 {
-    double scale;
-    Point2d center;
-
-    Matx33d matrix() const
-    {
-        return Matx33d(scale, 0, -scale * center.x, 0, scale, -scale * center.y, 0, 0, 1);
-    }
-    Matx33d inverseMatrix() const
-    {
-        return Matx33d(1 / scale, 0, center.x, 0, 1 / scale, center.y, 0, 0, 1);
-    }
-    Point2d apply(const Point2d& p) const { return scale * (p - center); }
-};
-
-Similarity jointHartleyNormalization(const std::vector<std::vector<Point2d> >& planes,
-                                     const char* view)
-{
-    Point2d c(0, 0);
-    size_t n = 0;
-    for (const auto& plane : planes)
-        for (const auto& p : plane)
-        {
-            c += p;
-            n++;
-        }
-    c *= 1.0 / (double)n;
-    double meanDist = 0;
-    for (const auto& plane : planes)
-        for (const auto& p : plane)
-            meanDist += norm(p - c);
-    meanDist /= (double)n;
-    if (!(meanDist > 0))
-        CV_Error(Error::StsBadArg, cv::format("bundleAdjustHomographies: all %s points coincide",
-                                              view));
-    Similarity T;
-    T.scale = std::sqrt(2.0) / meanDist;
-    T.center = c;
-    return T;
-}
-
-// The four residuals of one correspondence x -> x' for H = A + t v^T (A row-major), in jointly
-// normalized coordinates, weighted so that their squares sum to the pixel terms of (17)/(18):
-// the transfer error in view 2 is divided by s' sigma (pixels = normalized / s'), the one in
-// view 1 by s sigma. H^-1 x' is computed as adj(H) x' (same point, and polynomial in H).
-struct SymmetricTransferResidual
-{
-    SymmetricTransferResidual(const Point2d& x, const Point2d& xp, double weight1, double weight2)
-        : x_(x), xp_(xp), w1_(weight1), w2_(weight2)
-    {
-    }
+    explicit GeneralMotionResidual(const Cost& cost) : cost_(cost) {}
 
     template <typename T>
-    bool operator()(const T* A, const T* t, const T* v, T* r) const
+    bool operator()(const T* a, const T* t, const T* v, T* r) const
     {
         T H[9];
         for (int i = 0; i < 3; i++)
             for (int j = 0; j < 3; j++)
-                H[3 * i + j] = A[3 * i + j] + t[i] * v[j];
-        const T fx = H[0] * x_.x + H[1] * x_.y + H[2];
-        const T fy = H[3] * x_.x + H[4] * x_.y + H[5];
-        const T fw = H[6] * x_.x + H[7] * x_.y + H[8];
-        r[0] = (T(xp_.x) - fx / fw) * w2_;
-        r[1] = (T(xp_.y) - fy / fw) * w2_;
-
-        T adj[9];
-        adj[0] = H[4] * H[8] - H[5] * H[7];
-        adj[1] = H[2] * H[7] - H[1] * H[8];
-        adj[2] = H[1] * H[5] - H[2] * H[4];
-        adj[3] = H[5] * H[6] - H[3] * H[8];
-        adj[4] = H[0] * H[8] - H[2] * H[6];
-        adj[5] = H[2] * H[3] - H[0] * H[5];
-        adj[6] = H[3] * H[7] - H[4] * H[6];
-        adj[7] = H[1] * H[6] - H[0] * H[7];
-        adj[8] = H[0] * H[4] - H[1] * H[3];
-        const T bx = adj[0] * xp_.x + adj[1] * xp_.y + adj[2];
-        const T by = adj[3] * xp_.x + adj[4] * xp_.y + adj[5];
-        const T bw = adj[6] * xp_.x + adj[7] * xp_.y + adj[8];
-        r[2] = (T(x_.x) - bx / bw) * w1_;
-        r[3] = (T(x_.y) - by / bw) * w1_;
-        return true;
+                H[3 * i + j] = a[3 * i + j] + t[i] * v[j];
+        return cost_(H, r);
     }
 
 private:
-    Point2d x_, xp_;
-    double w1_, w2_;
+    Cost cost_;
 };
+
+// H = post (R(q) + t v^T) pre with R the rotation of the quaternion q (4 parameters).
+template <class Cost>
+struct CalibratedMotionResidual
+{
+    CalibratedMotionResidual(const Cost& cost, const Calibration& c) : cost_(cost)
+    {
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++)
+            {
+                post_[3 * i + j] = c.post(i, j);
+                pre_[3 * i + j] = c.pre(i, j);
+            }
+    }
+
+    template <typename T>
+    bool operator()(const T* q, const T* t, const T* v, T* r) const
+    {
+        T G[9];
+        ceres::QuaternionToRotation(q, G); // row-major
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++)
+                G[3 * i + j] += t[i] * v[j];
+        T PG[9], H[9];
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++)
+                PG[3 * i + j] = post_[3 * i] * G[j] + post_[3 * i + 1] * G[3 + j] +
+                                post_[3 * i + 2] * G[6 + j];
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++)
+                H[3 * i + j] = PG[3 * i] * pre_[j] + PG[3 * i + 1] * pre_[3 + j] +
+                               PG[3 * i + 2] * pre_[6 + j];
+        return cost_(H, r);
+    }
+
+private:
+    Cost cost_;
+    double post_[9], pre_[9];
+};
+
+template <class Cost>
+ceres::CostFunction* motionCost(const Cost& cost, const Calibration* calibration)
+{
+    if (calibration)
+        return new ceres::AutoDiffCostFunction<CalibratedMotionResidual<Cost>,
+                                               Cost::kResiduals, 4, 3, 3>(
+            new CalibratedMotionResidual<Cost>(cost, *calibration));
+    return new ceres::AutoDiffCostFunction<GeneralMotionResidual<Cost>, Cost::kResiduals, 9, 3,
+                                           3>(new GeneralMotionResidual<Cost>(cost));
+}
 
 // The paper's termination (Sect. 5.1.1): stop when an accepted step changes the objective by
 // less than 1e-10 in absolute value. Ceres' own function_tolerance is relative, hence this
-// callback. The objective (17)/(18) is twice Ceres' cost.
+// callback. The objective is twice Ceres' cost.
 class AbsoluteObjectiveChange : public ceres::IterationCallback
 {
 public:
@@ -126,6 +112,45 @@ public:
 private:
     double costTolerance_;
 };
+
+// Brings a general motion into the gauge of refineMotion: v_0 = 0 (A absorbs t v_0^T),
+// |A| = |t| = 1 (the v_i scaled to compensate). The homographies are unchanged up to scale.
+MotionModel generalGauge(const MotionModel& m)
+{
+    MotionModel g = m;
+    g.A = m.A + m.t * m.v[0].transpose();
+    for (size_t k = 0; k < g.v.size(); k++)
+        g.v[k] = m.v[k] - m.v[0];
+    if (g.v.size() == 1 || !(g.t.norm() > 0))
+        g.t = Eigen::Vector3d(0, 0, 1); // t plays no role (v_i = 0) or is undetermined
+    const double a = g.A.norm(), b = g.t.norm();
+    if (!(a > 0))
+        CV_Error(Error::StsBadArg, "refineMotion: the starting homography of plane 0 is zero");
+    g.A /= a;
+    g.t /= b;
+    for (Eigen::Vector3d& v : g.v)
+        v *= b / a;
+    return g;
+}
+
+// |t| = 1 for a calibrated motion (the v_i scaled to compensate); t = 0 (pure rotation) is
+// replaced by an arbitrary unit vector with v_i = 0.
+MotionModel calibratedGauge(const MotionModel& m)
+{
+    MotionModel g = m;
+    const double b = m.t.norm();
+    if (!(b > 0))
+    {
+        g.t = Eigen::Vector3d(0, 0, 1);
+        for (Eigen::Vector3d& v : g.v)
+            v.setZero();
+        return g;
+    }
+    g.t /= b;
+    for (Eigen::Vector3d& v : g.v)
+        v *= b;
+    return g;
+}
 
 Matx33d scaleHomography(const Matx33d& H)
 {
@@ -211,6 +236,226 @@ Matx33d checkedInverse(const Matx33d& H, size_t k, const char* func)
 
 } // namespace
 
+RefinementResult refineMotion(const std::vector<PlanePoints>& planes, const Frame& f,
+                              const MotionModel& start, const RefinementOptions& options)
+{
+    const size_t n = planes.size();
+    CV_Assert(n >= 1 && start.v.size() == n && (options.sigmas.empty() ||
+                                                options.sigmas.size() == n));
+    const bool calibrated = options.calibration != nullptr;
+    const MotionModel m0 = calibrated ? calibratedGauge(start) : generalGauge(start);
+
+    double aParam[9], qParam[4], tParam[3];
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            aParam[3 * i + j] = m0.A(i, j);
+    if (calibrated)
+        ceres::RotationMatrixToQuaternion(ceres::RowMajorAdapter3x3<const double>(aParam),
+                                          qParam);
+    for (int i = 0; i < 3; i++)
+        tParam[i] = m0.t[i];
+    std::vector<Eigen::Vector3d> vParam = m0.v;
+    double* motion = calibrated ? qParam : aParam;
+
+    ceres::Problem problem;
+    if (calibrated)
+        problem.AddParameterBlock(qParam, 4, new ceres::QuaternionManifold());
+    else
+        problem.AddParameterBlock(aParam, 9, new ceres::SphereManifold<9>());
+    problem.AddParameterBlock(tParam, 3, new ceres::SphereManifold<3>());
+    for (size_t k = 0; k < n; k++)
+        problem.AddParameterBlock(vParam[k].data(), 3);
+    // The general gauge fixes v_0 = 0, and with one plane t plays no role.
+    const bool fixFirst = !calibrated;
+    if (fixFirst)
+        problem.SetParameterBlockConstant(vParam[0].data());
+    if (fixFirst && n == 1)
+        problem.SetParameterBlockConstant(tParam);
+
+    const double s = f.s(), sp = f.sp();
+    double startCost = 0;
+    for (size_t k = 0; k < n; k++)
+    {
+        const double sigma = options.sigmas.empty() ? 1.0 : options.sigmas[k];
+        for (int j = 0; j < planes[k].size(); j++)
+        {
+            const Eigen::Vector2d x = planes[k].src.col(j), xp = planes[k].dst.col(j);
+            ceres::CostFunction* cost =
+                options.cost == RefinementCost::Sampson
+                    ? motionCost(SampsonCost(x, xp, s, sp, 1 / sigma), options.calibration)
+                    : motionCost(SymmetricTransferCost(x, xp, 1 / (s * sigma),
+                                                       1 / (sp * sigma)),
+                                 options.calibration);
+            problem.AddResidualBlock(cost, nullptr, motion, tParam, vParam[k].data());
+            // The objective at the start, evaluated here: a start that cannot be evaluated (a
+            // point mapped to infinity) is returned as is (Ceres would fail on it, and log).
+            double r[4];
+            const double* blocks[3] = {motion, tParam, vParam[k].data()};
+            if (!cost->Evaluate(blocks, r, nullptr))
+                startCost = std::numeric_limits<double>::infinity();
+            else
+                for (int i = 0; i < cost->num_residuals(); i++)
+                    startCost += r[i] * r[i];
+        }
+    }
+
+    // Termination. The paper's criterion, |change of the objective| < epsilon on an accepted
+    // step, is the AbsoluteObjectiveChange callback. Ceres' own criteria only back it up:
+    // function_tolerance = 1e-15 (Ceres' relative test |cost change| <= 1e-15 cost on a
+    // candidate step, which fires only when the objective no longer changes in double
+    // precision), gradient_tolerance = 1e-12 (max norm of the tangent-space gradient),
+    // parameter_tolerance = 1e-12 (step norm relative to the parameter norm), the default
+    // min_trust_region_radius = 1e-32. Near an exact (noise-free) minimum, round-off can make
+    // the linearized decrease non-positive ("invalid" steps); they shrink the trust region like
+    // rejected steps, and max_num_consecutive_invalid_steps = 100 lets the radius reach its
+    // minimum (a convergence) instead of reporting a failure.
+    AbsoluteObjectiveChange absoluteTolerance(options.epsilon);
+    ceres::Solver::Options so;
+    so.minimizer_type = ceres::TRUST_REGION;
+    so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+    // The v_i never share a residual: they are eliminated by the Schur complement, leaving a
+    // reduced system of the motion only. With no free v_i (one plane, general A) there is
+    // nothing to eliminate.
+    const bool schur = calibrated || n > 1;
+    so.linear_solver_type = schur ? ceres::DENSE_SCHUR : ceres::DENSE_QR;
+    if (schur)
+    {
+        auto* ordering = new ceres::ParameterBlockOrdering;
+        for (size_t k = fixFirst ? 1 : 0; k < n; k++)
+            ordering->AddElementToGroup(vParam[k].data(), 0);
+        ordering->AddElementToGroup(motion, 1);
+        ordering->AddElementToGroup(tParam, 1);
+        so.linear_solver_ordering.reset(ordering);
+    }
+    so.max_num_iterations = options.maxIterations;
+    so.function_tolerance = 1e-15;
+    so.gradient_tolerance = 1e-12;
+    so.parameter_tolerance = 1e-12;
+    so.max_num_consecutive_invalid_steps = 100;
+    so.num_threads = 1;
+    so.logging_type = ceres::SILENT;
+    so.minimizer_progress_to_stdout = false;
+    so.callbacks.push_back(&absoluteTolerance);
+
+    RefinementResult result;
+    result.initialCost = result.finalCost = std::numeric_limits<double>::infinity();
+    result.iterations = 0;
+    result.converged = false;
+    if (std::isfinite(startCost))
+    {
+        ceres::Solver::Summary summary;
+        ceres::Solve(so, &problem, &summary);
+        if (!summary.iterations.empty())
+        {
+            result.initialCost = 2 * summary.initial_cost;
+            result.finalCost = 2 * summary.final_cost;
+            result.iterations = (int)summary.iterations.size() - 1;
+            result.converged = summary.termination_type == ceres::CONVERGENCE ||
+                               summary.termination_type == ceres::USER_SUCCESS;
+        }
+    }
+
+    // Ceres leaves the best parameters found in the blocks (the start when nothing could be
+    // evaluated).
+    MotionModel& m = result.model;
+    if (calibrated)
+    {
+        double R[9];
+        ceres::QuaternionToRotation(qParam, R);
+        m.A = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> >(R);
+    }
+    else
+        m.A = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> >(aParam);
+    m.t = Eigen::Vector3d(tParam[0], tParam[1], tParam[2]);
+    m.v = vParam;
+    return result;
+}
+
+std::vector<Eigen::Matrix3d> rotationsFromMotion(const Eigen::Matrix3d& A,
+                                                 const Eigen::Vector3d& t)
+{
+    const Eigen::Vector3d u = t.normalized();
+    const Eigen::Vector3d a = A.transpose() * u;
+    const Eigen::Matrix3d B = A.transpose() * (Eigen::Matrix3d::Identity() - u * u.transpose()) *
+                              A;
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(B);
+    const double mu = std::sqrt(std::max(0.0, 0.5 * (eig.eigenvalues()[1] +
+                                                     eig.eigenvalues()[2])));
+    std::vector<Eigen::Matrix3d> out;
+    for (int sign = 1; sign >= -1; sign -= 2)
+    {
+        const Eigen::Vector3d c = a + sign * mu * eig.eigenvectors().col(0);
+        const Eigen::Matrix3d M = A - u * c.transpose();
+        // Nearest rotation to M / mu with det +1 (M's determinant sign chooses the sign of mu).
+        Eigen::JacobiSVD<Eigen::Matrix3d> svd(M.determinant() < 0 ? Eigen::Matrix3d(-M) : M,
+                                              Eigen::ComputeFullU | Eigen::ComputeFullV);
+        Eigen::Matrix3d R = svd.matrixU() * svd.matrixV().transpose();
+        if (R.determinant() < 0)
+        {
+            Eigen::Matrix3d U = svd.matrixU();
+            U.col(2) = -U.col(2);
+            R = U * svd.matrixV().transpose();
+        }
+        out.push_back(R);
+    }
+    return out;
+}
+
+Eigen::Vector3d planeVectorFor(const Eigen::Matrix3d& G, const Eigen::Matrix3d& R,
+                               const Eigen::Vector3d& t)
+{
+    // kappa vec(G) - vec(t v^T) = vec(R), row-major: the rows of t v^T are t_r v^T.
+    Eigen::Matrix<double, 9, 4> L = Eigen::Matrix<double, 9, 4>::Zero();
+    Eigen::Matrix<double, 9, 1> rhs;
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++)
+        {
+            L(3 * r + c, 0) = G(r, c);
+            L(3 * r + c, 1 + c) = -t[r];
+            rhs[3 * r + c] = R(r, c);
+        }
+    return L.colPivHouseholderQr().solve(rhs).tail<3>();
+}
+
+MotionModel frontFacingMotion(const std::vector<PlanePoints>& pixelPlanes,
+                              const Eigen::Matrix3d& K1, const MotionModel& m)
+{
+    const Eigen::Matrix3d K1inv = K1.inverse();
+    const Eigen::Matrix3d twist = 2 * m.t * m.t.transpose() - Eigen::Matrix3d::Identity();
+    MotionModel best = m;
+    int bestCount = -1;
+    for (int candidate = 0; candidate < 4; candidate++)
+    {
+        MotionModel c = m;
+        if (candidate & 1)
+        {
+            c.A = twist * m.A;
+            for (size_t i = 0; i < m.v.size(); i++)
+                c.v[i] = -2 * m.A.transpose() * m.t - m.v[i];
+        }
+        if (candidate & 2)
+        {
+            c.t = -c.t;
+            for (Eigen::Vector3d& v : c.v)
+                v = -v;
+        }
+        int count = 0;
+        for (size_t i = 0; i < pixelPlanes.size(); i++)
+            for (int j = 0; j < pixelPlanes[i].size(); j++)
+            {
+                const Eigen::Vector3d x = K1inv * pixelPlanes[i].src.col(j).homogeneous();
+                const double z = 1 / c.v[i].dot(x);
+                count += z > 0 && z * (c.A * x)[2] + c.t[2] > 0;
+            }
+        if (count > bestCount)
+        {
+            best = c;
+            bestCount = count;
+        }
+    }
+    return best;
+}
+
 double symmetricTransferCost(const std::vector<std::vector<Point2d> >& src,
                              const std::vector<std::vector<Point2d> >& dst,
                              const std::vector<Matx33d>& homographies,
@@ -272,129 +517,47 @@ BundleAdjustmentResult bundleAdjustHomographies(const std::vector<std::vector<Po
     if (n > 1 && !(norm(t) > 0))
         CV_Error(Error::StsBadArg, cv::format("%s: t must not be zero", func));
 
-    // Joint normalization of each view; in normalized coordinates H~ = T' H T^-1, i.e.
-    // A~ = T' A T^-1, t~ = T' t, v~ = T^-T v.
-    const Similarity T1 = jointHartleyNormalization(src, "src");
-    const Similarity T2 = jointHartleyNormalization(dst, "dst");
-    const Matx33d Tm = T1.matrix(), Tinv = T1.inverseMatrix();
-    const Matx33d Tpm = T2.matrix(), Tpinv = T2.inverseMatrix();
-    Matx33d An = Tpm * A * Tinv;
-    Vec3d tn = Tpm * t;
-    std::vector<Vec3d> vn(n);
-    for (size_t k = 0; k < n; k++)
-        vn[k] = Tinv.t() * v[k];
-
-    // Gauge. The homographies are invariant to (A, t, v_k) -> (a A, b t, (a / b) v_k) (two
-    // scales; the overall scale of each H is irrelevant to the transfer errors) and to the shift
-    // A -> A + t dv^T, v_k -> v_k - dv (3 dof). The shift is fixed by v_0 = 0 (A absorbs the
-    // first plane's homography: A <- A + t v_0^T, v_k <- v_k - v_0, which leaves every
-    // A + t v_k^T unchanged), the scales by keeping ||A||_F = ||t|| = 1 with
-    // ceres::SphereManifold. This leaves exactly the 7 + 3n essential degrees of freedom, so the
-    // Jacobian is generically of full rank; Levenberg-Marquardt's damping covers the remaining
-    // degenerate configurations (e.g. all v_k equal, where t is undetermined).
-    An = An + tn * vn[0].t();
-    for (size_t k = 1; k < n; k++)
-        vn[k] -= vn[0];
-    vn[0] = Vec3d(0, 0, 0);
-    if (n == 1 && !(norm(tn) > 0))
-        tn = Vec3d(0, 0, 1); // t plays no role with one plane (v_0 = 0 now)
-    const double aNorm = norm(An), tNorm = norm(tn);
-    if (!(aNorm > 0))
-        CV_Error(Error::StsBadArg, cv::format("%s: the initial homography of plane 0 is zero",
-                                              func));
-    An *= 1 / aNorm;
-    tn *= 1 / tNorm;
-    for (size_t k = 0; k < n; k++)
-        vn[k] *= tNorm / aNorm;
-
-    double aParam[9], tParam[3];
-    for (int i = 0; i < 9; i++)
-        aParam[i] = An.val[i]; // row-major
-    for (int i = 0; i < 3; i++)
-        tParam[i] = tn[i];
-    std::vector<Vec3d> vParam = vn;
-
-    ceres::Problem problem;
-    problem.AddParameterBlock(aParam, 9, new ceres::SphereManifold<9>());
-    problem.AddParameterBlock(tParam, 3, new ceres::SphereManifold<3>());
-    for (size_t k = 0; k < n; k++)
-        problem.AddParameterBlock(vParam[k].val, 3);
-    problem.SetParameterBlockConstant(vParam[0].val);
-    if (n == 1)
-        problem.SetParameterBlockConstant(tParam);
-    double startObjective = 0;
+    std::vector<PlanePoints> pixels(n);
     for (size_t k = 0; k < n; k++)
     {
-        const double sigma = sigmas.empty() ? 1.0 : sigmas[k];
-        const double w1 = 1 / (T1.scale * sigma), w2 = 1 / (T2.scale * sigma);
+        pixels[k].src.resize(2, (Eigen::Index)src[k].size());
+        pixels[k].dst.resize(2, (Eigen::Index)src[k].size());
         for (size_t j = 0; j < src[k].size(); j++)
         {
-            SymmetricTransferResidual* residual =
-                new SymmetricTransferResidual(T1.apply(src[k][j]), T2.apply(dst[k][j]), w1, w2);
-            double r[4];
-            (*residual)(aParam, tParam, vParam[k].val, r);
-            startObjective += r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3];
-            problem.AddResidualBlock(
-                new ceres::AutoDiffCostFunction<SymmetricTransferResidual, 4, 9, 3, 3>(residual),
-                nullptr, aParam, tParam, vParam[k].val);
+            pixels[k].src.col(j) = Eigen::Vector2d(src[k][j].x, src[k][j].y);
+            pixels[k].dst.col(j) = Eigen::Vector2d(dst[k][j].x, dst[k][j].y);
         }
     }
-
-    // Termination. The paper's criterion, |change of (17)/(18)| < 1e-10 on an accepted step, is
-    // the AbsoluteObjectiveChange callback. Ceres' own criteria only back it up:
-    // function_tolerance = 1e-15 (Ceres' relative test |cost change| <= 1e-15 cost on a
-    // candidate step, which fires only when the objective no longer changes in double
-    // precision), gradient_tolerance = 1e-12 (max norm of the tangent-space gradient),
-    // parameter_tolerance = 1e-12 (step norm relative to the parameter norm), the default
-    // min_trust_region_radius = 1e-32, max_num_iterations = 500. Near an exact (noise-free)
-    // minimum, round-off can make the linearized decrease non-positive ("invalid" steps); they
-    // shrink the trust region like rejected steps, and max_num_consecutive_invalid_steps = 100
-    // lets the radius reach its minimum (a convergence) instead of reporting a failure.
-    AbsoluteObjectiveChange absoluteTolerance(1e-10);
-    ceres::Solver::Options options;
-    options.minimizer_type = ceres::TRUST_REGION;
-    options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-    options.linear_solver_type = ceres::DENSE_QR;
-    options.max_num_iterations = 500;
-    options.function_tolerance = 1e-15;
-    options.gradient_tolerance = 1e-12;
-    options.parameter_tolerance = 1e-12;
-    options.max_num_consecutive_invalid_steps = 100;
-    options.num_threads = 1;
-    options.logging_type = ceres::SILENT;
-    options.minimizer_progress_to_stdout = false;
-    options.callbacks.push_back(&absoluteTolerance);
-
-    BundleAdjustmentResult result;
-    result.initialCost = result.finalCost = std::numeric_limits<double>::infinity();
-    result.iterations = 0;
-    result.converged = false;
-    // A start that maps a point to infinity is returned as is (Ceres would fail on it, and log).
-    if (std::isfinite(startObjective))
-    {
-        ceres::Solver::Summary summary;
-        ceres::Solve(options, &problem, &summary);
-        if (!summary.iterations.empty())
-        {
-            result.initialCost = 2 * summary.initial_cost;
-            result.finalCost = 2 * summary.final_cost;
-            result.iterations = (int)summary.iterations.size() - 1;
-            result.converged = summary.termination_type == ceres::CONVERGENCE ||
-                               summary.termination_type == ceres::USER_SUCCESS;
-        }
-    }
-
-    // Ceres leaves the best parameters found in the blocks (the start when nothing could be
-    // evaluated).
-    Matx33d Aopt;
+    Frame f;
+    if (!jointNormalization(pixels, f.T, f.Tp))
+        CV_Error(Error::StsBadArg, cv::format("%s: all points of a view coincide", func));
+    // In the frame H~ = T' H T^-1, i.e. A~ = T' A T^-1, t~ = T' t, v~ = T^-T v.
+    const Eigen::Matrix3d Tinv = f.T.inverse(), Tpinv = f.Tp.inverse();
+    Eigen::Matrix3d Ae;
     for (int i = 0; i < 9; i++)
-        Aopt.val[i] = aParam[i];
-    const Vec3d topt(tParam[0], tParam[1], tParam[2]);
-    result.homographies.resize(n);
+        Ae(i / 3, i % 3) = A.val[i];
+    MotionModel start;
+    start.A = f.Tp * Ae * Tinv;
+    start.t = f.Tp * Eigen::Vector3d(t[0], t[1], t[2]);
+    for (size_t k = 0; k < n; k++)
+        start.v.push_back(Tinv.transpose() * Eigen::Vector3d(v[k][0], v[k][1], v[k][2]));
+
+    RefinementOptions options;
+    options.sigmas = sigmas;
+    const RefinementResult r = refineMotion(normalizePlanes(pixels, f.T, f.Tp), f, start,
+                                            options);
+    BundleAdjustmentResult result;
+    result.initialCost = r.initialCost;
+    result.finalCost = r.finalCost;
+    result.iterations = r.iterations;
+    result.converged = r.converged;
     for (size_t k = 0; k < n; k++)
     {
-        const Matx33d Hn = Aopt + topt * vParam[k].t();
-        result.homographies[k] = scaleHomography(Tpinv * Hn * Tm);
+        const Eigen::Matrix3d H = Tpinv * r.model.homography((int)k) * f.T;
+        Matx33d Hc;
+        for (int i = 0; i < 9; i++)
+            Hc.val[i] = H(i / 3, i % 3);
+        result.homographies.push_back(scaleHomography(Hc));
     }
     return result;
 }

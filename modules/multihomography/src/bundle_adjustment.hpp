@@ -5,15 +5,102 @@
 #ifndef OPENCV_MULTIHOMOGRAPHY_BUNDLE_ADJUSTMENT_HPP
 #define OPENCV_MULTIHOMOGRAPHY_BUNDLE_ADJUSTMENT_HPP
 
+#include "normalization.hpp"
+#include "plane_data.hpp"
+
 #include <opencv2/core.hpp>
+#include <Eigen/Core>
 #include <vector>
 
 namespace cv { namespace multihomography { namespace detail {
 
-//! Result of bundleAdjustHomographies. Costs are the objective (17) (or (18) when sigmas were
-//! given) itself, i.e. the plain sum of the (weighted) squared distances in pixels, not Ceres'
-//! half of it. When the objective cannot be evaluated at the start (a point mapped to infinity),
-//! both costs are +inf, the homographies are the initial ones and converged is false.
+//! The shared two-view motion: H_i ~ A + t v_i^T.
+struct MotionModel
+{
+    Eigen::Matrix3d A;
+    Eigen::Vector3d t;
+    std::vector<Eigen::Vector3d> v;
+    Eigen::Matrix3d homography(int i) const { return A + t * v[i].transpose(); }
+};
+
+//! What the refinement minimizes, per correspondence.
+enum class RefinementCost
+{
+    SymmetricTransfer, //!< (17), or (18) with sigmas
+    Sampson            //!< the joint maximum-likelihood (Gold Standard) refinement
+};
+
+//! A calibrated motion: A = R is a rotation, and the homography in the frame of the points is
+//! post (R + t v^T) pre, with post = T' K' and pre = K^-1 T^-1.
+struct Calibration
+{
+    Eigen::Matrix3d post, pre;
+};
+
+struct RefinementOptions
+{
+    RefinementCost cost = RefinementCost::SymmetricTransfer;
+    //! Per-plane noise levels sigma_i (pixels) dividing each plane's terms; empty: all 1.
+    std::vector<double> sigmas;
+    //! Stop when an accepted step changes the objective by less than `epsilon` (absolute), or
+    //! after `maxIterations` Levenberg-Marquardt iterations.
+    int maxIterations = 500;
+    double epsilon = 1e-10;
+    //! Null for a general A.
+    const Calibration* calibration = nullptr;
+};
+
+struct RefinementResult
+{
+    //! The refined motion, in the frame of the points (or camera coordinates when calibrated:
+    //! A = R, |t| = 1).
+    MotionModel model;
+    //! The objective: sum over planes and points of the squared residuals (pixels^2, divided by
+    //! sigma_i^2), at the start and at the end. +inf (and the start returned) when the start
+    //! cannot be evaluated.
+    double initialCost;
+    double finalCost;
+    int iterations;
+    //! False when the solver hit maxIterations or failed.
+    bool converged;
+};
+
+/** Levenberg-Marquardt (Ceres) over the motion (A, t, v_i) for points `planes` given in the
+frame `f` (whose scales turn normalized distances into pixels), starting from `start`:
+
+  min  sum_i sum_j  rho_ij(A + t v_i^T) / sigma_i^2,
+
+rho the symmetric transfer error (17)/(18) (SymmetricTransferCost) or the Sampson error
+(SampsonCost). Gauge: with a general A, (A, t, v_i) and (a A, b t, (a/b) v_i) or
+(A + t w^T, t, v_i - w) give the same homographies; A and t are kept on unit spheres
+(ceres::SphereManifold) and v_0 = 0, which leaves the 3n + 7 essential unknowns. Calibrated, R is
+a unit quaternion (ceres::QuaternionManifold), t on the unit sphere, v_i free: 3n + 5 unknowns.
+The per-plane blocks v_i are eliminated by a Schur complement (DENSE_SCHUR), so an iteration costs
+O(points). */
+RefinementResult refineMotion(const std::vector<PlanePoints>& planes, const Frame& f,
+                              const MotionModel& start, const RefinementOptions& options);
+
+/** The rotation(s) of a calibrated motion from a general A ~ mu R + t c^T (t unit): with
+a = A^T t and B = A^T (I - t t^T) A = mu^2 (I - e e^T) for exact data (e a unit vector),
+c = a + w with w = +-mu e; each sign gives one R = (A - t c^T) / mu, its sign making det R = 1,
+projected onto the rotations (SVD). Both induce the same homographies (the twisted pair). */
+std::vector<Eigen::Matrix3d> rotationsFromMotion(const Eigen::Matrix3d& A,
+                                                 const Eigen::Vector3d& t);
+
+/** The v_i of a calibrated homography G_i ~ R + t v_i^T (least squares over the scale of G_i
+and v_i, R and t given). */
+Eigen::Vector3d planeVectorFor(const Eigen::Matrix3d& G, const Eigen::Matrix3d& R,
+                               const Eigen::Vector3d& t);
+
+/** Among the calibrated motions that induce the same homographies as `m` (A = R, |t| = 1):
+(R, t, v_i), (R, -t, -v_i) and the twisted pair R' = (2 t t^T - I) R with v'_i = -2 R^T t - v_i
+(and -t, -v'_i), the one that puts the most points in front of both cameras: a point x of plane
+i has depth z = 1 / (v_i^T K^-1 x) in the first camera and z (R K^-1 x)_3 + t_3 in the second.
+`pixelPlanes` are the planes of m.v, in pixels; K1 the first camera matrix. */
+MotionModel frontFacingMotion(const std::vector<PlanePoints>& pixelPlanes,
+                              const Eigen::Matrix3d& K1, const MotionModel& m);
+
+//! Result of bundleAdjustHomographies, in pixels. Costs as RefinementResult.
 struct BundleAdjustmentResult
 {
     //! One homography per plane, pixel coordinates, x' ~ H x, scaled so that h33 = 1 (unit
@@ -21,22 +108,15 @@ struct BundleAdjustmentResult
     std::vector<Matx33d> homographies;
     double initialCost;
     double finalCost;
-    //! Levenberg-Marquardt iterations (successful or not) performed by Ceres.
     int iterations;
-    //! True when the solver stopped on a convergence criterion (see the .cpp), false when it hit
-    //! the iteration limit (500) or failed.
     bool converged;
 };
 
-/** The bundle adjustment variant (17)/(18) of Chen & Suter (2009), Sect. 5: minimizes over A
-(general 3x3), t and the v_k
-
-  sum_k sum_j [ d(x'_j, (A + t v_k^T) x_j)^2 + d(x_j, (A + t v_k^T)^-1 x'_j)^2 ] / sigma_k^2
-
-(sigma_k = 1 when `sigmas` is empty: objective (17)), starting from (A, t, v) given in pixel
-coordinates, with Ceres' Levenberg-Marquardt. src[k] and dst[k] are the correspondences of plane
-k (at least one per plane, all finite); v.size() and, when not empty, sigmas.size() must equal
-the number of planes, sigmas finite and > 0. Invalid input raises cv::Exception. */
+/** Pixel-level entry to refineMotion with the symmetric transfer cost: (17) when `sigmas` is
+empty, else (18); (A, t, v) given in pixel coordinates, the points normalized jointly inside.
+src[k] and dst[k] are the correspondences of plane k (at least one per plane, all finite);
+v.size() and, when not empty, sigmas.size() must equal the number of planes, sigmas finite and
+> 0. Invalid input raises cv::Exception. */
 BundleAdjustmentResult bundleAdjustHomographies(const std::vector<std::vector<Point2d> >& src,
                                                 const std::vector<std::vector<Point2d> >& dst,
                                                 const Matx33d& A, const Vec3d& t,

@@ -4,6 +4,7 @@
 
 #include "precomp.hpp"
 #include "dlt.hpp"
+#include "cost_sampson.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
@@ -98,18 +99,12 @@ Eigen::MatrixXd nullVectorCovariance(const PlanePoints& plane, const Eigen::Matr
 double sampsonSum(const PlanePoints& plane, const Eigen::Matrix3d& H, double s, double sp)
 {
     const Vector9d h = vecRowMajor(H);
-    const Eigen::Vector4d pi(s * s, s * s, sp * sp, sp * sp);
     double sum = 0;
     for (int j = 0; j < plane.size(); j++)
     {
-        const Eigen::Vector2d r =
-            (dltRows(plane.src.col(j), plane.dst.col(j)) * h).head<2>();
-        const Eigen::Matrix<double, 2, 4> G =
-            dltResidualJacobian(H, plane.src.col(j), plane.dst.col(j)).topRows<2>();
-        const Eigen::Matrix2d C = G * pi.asDiagonal() * G.transpose();
-        const double det = C.determinant();
-        if (det > 0)
-            sum += r.dot(C.inverse() * r);
+        double r[SampsonCost::kResiduals];
+        if (SampsonCost(plane.src.col(j), plane.dst.col(j), s, sp, 1.0)(h.data(), r))
+            sum += r[0] * r[0] + r[1] * r[1];
     }
     return sum;
 }

@@ -73,6 +73,45 @@ static Matx33d readHomography(InputArrayOfArrays hs, int i)
     return H;
 }
 
+std::vector<Eigen::Matrix3d> readInitialHomographies(InputArrayOfArrays initialHomographies,
+                                                     int numPlanes)
+{
+    if (initialHomographies.empty())
+        CV_Error(Error::StsBadArg, "initialHomographies: REFINE_HOMOGRAPHIES_START_INITIAL "
+                                   "expects one 3x3 homography per plane, got none");
+    if (!isArrayOfArrays(initialHomographies) || (int)initialHomographies.total() != numPlanes)
+        CV_Error_(Error::StsBadSize, ("initialHomographies: expected one 3x3 matrix per plane "
+                                      "(%d)", numPlanes));
+    std::vector<Eigen::Matrix3d> out;
+    for (int i = 0; i < numPlanes; i++)
+    {
+        const Matx33d H = readHomography(initialHomographies, i);
+        out.push_back(Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> >(H.val));
+    }
+    return out;
+}
+
+static void checkCameraMatrix(const Mat& K, const char* name)
+{
+    Mat K64;
+    if (K.rows == 3 && K.cols == 3 && K.channels() == 1 &&
+        (K.depth() == CV_32F || K.depth() == CV_64F))
+        K.convertTo(K64, CV_64F);
+    if (K64.empty() || !checkRange(K64, true, nullptr, -DBL_MAX, DBL_MAX) ||
+        !(std::abs(determinant(K64)) > 0))
+        CV_Error_(Error::StsBadArg, ("%s: expected a finite invertible 3x3 CV_32F/CV_64F camera "
+                                     "matrix, got %dx%d type %s", name, K.rows, K.cols,
+                                     typeToString(K.type()).c_str()));
+}
+
+static void checkCriteria(const TermCriteria& c, const char* name)
+{
+    if (!c.isValid() || ((c.type & TermCriteria::COUNT) && c.maxCount < 1) ||
+        ((c.type & TermCriteria::EPS) && !(c.epsilon >= 0 && std::isfinite(c.epsilon))))
+        CV_Error_(Error::StsBadArg, ("%s: expected COUNT with maxCount >= 1 and/or EPS with a "
+                                     "finite epsilon >= 0", name));
+}
+
 std::vector<PlanePoints> readPlanes(InputArrayOfArrays srcPoints, InputArrayOfArrays dstPoints,
                                     InputArrayOfArrays masks,
                                     InputArrayOfArrays initialHomographies,
@@ -140,10 +179,10 @@ std::vector<PlanePoints> readPlanes(InputArrayOfArrays srcPoints, InputArrayOfAr
 void validateParams(const RefineHomographiesParams& params, int n)
 {
     const int m = params.method;
-    if (m != REFINE_HOMOGRAPHIES_DLT && m != REFINE_HOMOGRAPHIES_RANK4 &&
-        m != REFINE_HOMOGRAPHIES_SUBSPACE)
+    if (m < REFINE_HOMOGRAPHIES_DLT || m > REFINE_HOMOGRAPHIES_ML)
         CV_Error_(Error::StsBadArg, ("params.method: expected REFINE_HOMOGRAPHIES_DLT (0), "
-                                     "_RANK4 (1) or _SUBSPACE (2), got %d", m));
+                                     "_RANK4 (1), _SUBSPACE (2), _BUNDLE (3) or _ML (4), got %d",
+                                     m));
     if (m == REFINE_HOMOGRAPHIES_RANK4 && n < 5)
         CV_Error_(Error::StsBadArg, ("srcPoints: REFINE_HOMOGRAPHIES_RANK4 expects at least 5 "
                                      "planes, got %d", n));
@@ -156,20 +195,41 @@ void validateParams(const RefineHomographiesParams& params, int n)
         params.solver != REFINE_HOMOGRAPHIES_SOLVER_ALTERNATION)
         CV_Error_(Error::StsBadArg, ("params.solver: expected REFINE_HOMOGRAPHIES_SOLVER_LM (0) "
                                      "or _ALTERNATION (1), got %d", params.solver));
-    const TermCriteria& c = params.criteria;
-    if (!c.isValid() || ((c.type & TermCriteria::COUNT) && c.maxCount < 1) ||
-        ((c.type & TermCriteria::EPS) && !(c.epsilon >= 0 && std::isfinite(c.epsilon))))
-        CV_Error(Error::StsBadArg, "params.criteria: expected COUNT with maxCount >= 1 and/or "
-                                   "EPS with a finite epsilon >= 0");
+    checkCriteria(params.criteria, "params.criteria");
+    checkCriteria(params.refinementCriteria, "params.refinementCriteria");
+    if (params.bundleObjective != REFINE_HOMOGRAPHIES_TRANSFER_WEIGHTED &&
+        params.bundleObjective != REFINE_HOMOGRAPHIES_TRANSFER)
+        CV_Error_(Error::StsBadArg, ("params.bundleObjective: expected "
+                                     "REFINE_HOMOGRAPHIES_TRANSFER_WEIGHTED (0) or _TRANSFER (1), "
+                                     "got %d", params.bundleObjective));
+    const int start = params.refinementStart;
+    if (start < REFINE_HOMOGRAPHIES_START_SUBSPACE || start > REFINE_HOMOGRAPHIES_START_INITIAL)
+        CV_Error_(Error::StsBadArg, ("params.refinementStart: expected "
+                                     "REFINE_HOMOGRAPHIES_START_SUBSPACE (0), _START_DLT (1) or "
+                                     "_START_INITIAL (2), got %d", start));
+    if (params.cameraMatrix1.empty() != params.cameraMatrix2.empty())
+        CV_Error(Error::StsBadArg, "params.cameraMatrix1, params.cameraMatrix2: expected both "
+                                   "camera matrices or neither");
+    if (!params.cameraMatrix1.empty())
+    {
+        checkCameraMatrix(params.cameraMatrix1, "params.cameraMatrix1");
+        checkCameraMatrix(params.cameraMatrix2, "params.cameraMatrix2");
+    }
     if (!(params.inlierThreshold > 0) || !std::isfinite(params.inlierThreshold))
         CV_Error_(Error::StsBadArg, ("params.inlierThreshold: expected a positive finite "
                                      "threshold in pixels, got %g", params.inlierThreshold));
-    if (m == REFINE_HOMOGRAPHIES_SUBSPACE)
+    const bool refine = m == REFINE_HOMOGRAPHIES_BUNDLE || m == REFINE_HOMOGRAPHIES_ML;
+    if (m == REFINE_HOMOGRAPHIES_SUBSPACE || refine)
     {
         if (n < 2)
-            CV_Error_(Error::StsBadArg, ("srcPoints: REFINE_HOMOGRAPHIES_SUBSPACE expects at "
-                                         "least 2 planes, got %d", n));
-        if (n == 2 && !(init & REFINE_HOMOGRAPHIES_INIT_EPIPOLE))
+            CV_Error_(Error::StsBadArg, ("srcPoints: REFINE_HOMOGRAPHIES_%s expects at least 2 "
+                                         "planes, got %d", m == REFINE_HOMOGRAPHIES_SUBSPACE
+                                         ? "SUBSPACE" : (m == REFINE_HOMOGRAPHIES_ML ? "ML"
+                                                                                    : "BUNDLE"),
+                                         n));
+        const bool subspace = m == REFINE_HOMOGRAPHIES_SUBSPACE ||
+                              start == REFINE_HOMOGRAPHIES_START_SUBSPACE;
+        if (subspace && n == 2 && !(init & REFINE_HOMOGRAPHIES_INIT_EPIPOLE))
             CV_Error(Error::StsBadArg, "params.initialization: with 2 planes the translation "
                                        "can only come from the epipole; expected "
                                        "REFINE_HOMOGRAPHIES_INIT_EPIPOLE or _INIT_BOTH");

@@ -17,6 +17,11 @@ std::vector<PlanePoints> readPlanes(InputArrayOfArrays srcPoints, InputArrayOfAr
                                     InputArrayOfArrays initialHomographies,
                                     double inlierThreshold);
 
+//! The caller's initial homographies (one invertible 3x3 per plane), for
+//! REFINE_HOMOGRAPHIES_START_INITIAL.
+std::vector<Eigen::Matrix3d> readInitialHomographies(InputArrayOfArrays initialHomographies,
+                                                     int numPlanes);
+
 //! Checks the fields of the parameters against the method and the number of planes.
 void validateParams(const RefineHomographiesParams& params, int numPlanes);
 

@@ -6,6 +6,7 @@
 #define OPENCV_MULTIHOMOGRAPHY_PLANE_DATA_HPP
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <vector>
 
 namespace cv { namespace multihomography { namespace detail {

@@ -5,6 +5,7 @@
 #include "precomp.hpp"
 #include "core_objective.hpp"
 #include "degeneracy.hpp"
+#include "bundle_adjustment.hpp"
 #include "dlt.hpp"
 #include "input_validation.hpp"
 #include "normalization.hpp"
@@ -22,13 +23,17 @@ RefineHomographiesParams::RefineHomographiesParams()
       weighted(true),
       initialization(REFINE_HOMOGRAPHIES_INIT_BOTH),
       solver(REFINE_HOMOGRAPHIES_SOLVER_LM),
-      inlierThreshold(3.0)
+      inlierThreshold(3.0),
+      bundleObjective(REFINE_HOMOGRAPHIES_TRANSFER_WEIGHTED),
+      refinementStart(REFINE_HOMOGRAPHIES_START_SUBSPACE),
+      refinementCriteria(TermCriteria::COUNT + TermCriteria::EPS, 500, 1e-10)
 {
 }
 
 RefineHomographiesReport::RefineHomographiesReport()
     : objective(0), iterations(0), initialization(0), objectiveFromHomographies(-1),
-      objectiveFromEpipole(-1), status(REFINE_HOMOGRAPHIES_OK)
+      objectiveFromEpipole(-1), status(REFINE_HOMOGRAPHIES_OK), refinementInitialCost(-1),
+      refinementCost(-1), refinementIterations(0)
 {
 }
 
@@ -69,28 +74,43 @@ struct NoiseLevels
     std::vector<double> weightSigma;  // for the relative weights of (8): never 0
 };
 
-NoiseLevels noiseLevels(const std::vector<PlaneDlt>& planes)
+// Per-plane noise from a per-plane sum of squared errors (pixels^2) over `dofs` degrees of
+// freedom (2p - 8 for both the Sampson and the transfer sums).
+NoiseLevels noiseLevels(const std::vector<double>& sums, const std::vector<int>& dofs)
 {
     double pooledSum = 0;
     int pooledDof = 0;
-    for (const PlaneDlt& p : planes)
+    for (size_t i = 0; i < sums.size(); i++)
     {
-        pooledSum += p.sampson;
-        pooledDof += p.dof();
+        pooledSum += sums[i];
+        pooledDof += dofs[i];
     }
     // A plane with exactly 4 points has no redundancy: it gets the pooled estimate of the
     // others. Without any redundancy the noise is unknown (reported 0, equal weights).
     const double pooled = pooledDof > 0 ? std::sqrt(pooledSum / pooledDof) : 0.0;
     NoiseLevels nl;
-    for (const PlaneDlt& p : planes)
+    for (size_t i = 0; i < sums.size(); i++)
     {
-        const double sigma = p.dof() > 0 ? std::sqrt(p.sampson / p.dof()) : pooled;
+        const double sigma = dofs[i] > 0 ? std::sqrt(sums[i] / dofs[i]) : pooled;
         nl.sigma.push_back(sigma);
         // Noise-free data give sigma = 0; the minimizers of (8) depend only on the relative
         // weights, so a floor (and 1 when everything is exact) keeps the weights finite.
         nl.weightSigma.push_back(pooled > 0 ? std::max(sigma, 1e-6 * pooled) : 1.0);
     }
     return nl;
+}
+
+//! The noise levels of report.sigmas: from each plane's minimal Sampson error.
+NoiseLevels sampsonNoiseLevels(const std::vector<PlaneDlt>& planes)
+{
+    std::vector<double> sums;
+    std::vector<int> dofs;
+    for (const PlaneDlt& p : planes)
+    {
+        sums.push_back(p.sampson);
+        dofs.push_back(p.dof());
+    }
+    return noiseLevels(sums, dofs);
 }
 
 // A unit-norm homography and its first-order covariance, in some frame.
@@ -165,11 +185,9 @@ double rmsSymmetricTransferError(const std::vector<PlanePoints>& planes,
 // Every estimator returns its homographies in pixel coordinates.
 typedef std::vector<HomographyEstimate> Estimates;
 
-Estimates estimateDltMethod(const std::vector<PlanePoints>& pixelPlanes,
-                            RefineHomographiesReport& report)
+Estimates estimateDltMethod(const std::vector<PlaneDlt>& dlts, RefineHomographiesReport& report)
 {
-    const std::vector<PlaneDlt> dlts = perPlaneDlt(pixelPlanes);
-    const NoiseLevels nl = noiseLevels(dlts);
+    const NoiseLevels nl = sampsonNoiseLevels(dlts);
     report.sigmas = nl.sigma;
     Estimates out;
     for (size_t i = 0; i < dlts.size(); i++)
@@ -194,6 +212,9 @@ const char* statusMessage(int status)
     if (status & REFINE_HOMOGRAPHIES_PLANES_REWEIGHTED)
         return "some planes were inconsistent with the joint subspace and were down-weighted "
                "(see planeConsistency)";
+    if (status & REFINE_HOMOGRAPHIES_REFINEMENT_NOT_CONVERGED)
+        return "the BUNDLE/ML refinement stopped at refinementCriteria.maxCount, or could not "
+               "evaluate its start";
     if (status & REFINE_HOMOGRAPHIES_MAX_ITERATIONS)
         return "the solver of (8) reached criteria.maxCount before criteria.epsilon";
     if (status & REFINE_HOMOGRAPHIES_NO_EPIPOLE)
@@ -201,12 +222,17 @@ const char* statusMessage(int status)
     return "ok";
 }
 
+const char* const kNoEpipoleForTwoPlanes =
+    "srcPoints, dstPoints: with 2 planes the translation comes from the fundamental matrix, "
+    "which these points do not determine (expected at least 8 points not all on one plane)";
+
 // Core problem (8) from every available initialization; the lower objective wins. `epipole` is
 // null when that initialization is not wanted or not available; it does not depend on the
 // weights, so the caller computes it once for all reweighting rounds.
 CoreSolution solveCore(const std::vector<Vector9d>& h, const std::vector<Matrix9d>& cov,
                        const Eigen::Vector3d* epipole, const RefineHomographiesParams& params,
-                       RefineHomographiesReport& report)
+                       RefineHomographiesReport& report,
+                       std::vector<CoreModel>* solutions = nullptr)
 {
     const int n = (int)h.size();
     std::vector<ColumnWeight> w(n);
@@ -225,10 +251,7 @@ CoreSolution solveCore(const std::vector<Vector9d>& h, const std::vector<Matrix9
     if (epipole)
         starts.push_back(std::make_pair((int)REFINE_HOMOGRAPHIES_INIT_EPIPOLE, *epipole));
     if (starts.empty())
-        CV_Error(Error::StsBadArg, "srcPoints, dstPoints: with 2 planes the translation comes "
-                                   "from the fundamental matrix, which these points do not "
-                                   "determine (expected at least 8 points not all on one "
-                                   "plane)");
+        CV_Error(Error::StsBadArg, kNoEpipoleForTwoPlanes);
 
     const TermCriteria& c = params.criteria;
     const int maxIt = (c.type & TermCriteria::COUNT) ? c.maxCount : 10000;
@@ -241,6 +264,8 @@ CoreSolution solveCore(const std::vector<Vector9d>& h, const std::vector<Matrix9
         const CoreSolution sol = params.solver == REFINE_HOMOGRAPHIES_SOLVER_ALTERNATION
                                      ? solveCoreAlternation(h, w, m0, maxIt, eps)
                                      : solveCoreLM(h, w, m0, maxIt, eps);
+        if (solutions)
+            solutions->push_back(sol.model);
         if (start.first == REFINE_HOMOGRAPHIES_INIT_HOMOGRAPHIES)
             report.objectiveFromHomographies = sol.objective;
         else
@@ -258,9 +283,48 @@ CoreSolution solveCore(const std::vector<Vector9d>& h, const std::vector<Matrix9
     return best;
 }
 
+// How much a homography h (in the plane's own frame) costs the plane: the increase of its
+// Sampson error from its own minimum, over sigma^2 (RefineHomographiesReport::planeConsistency).
+double planeConsistency(const PlaneDlt& p, const Vector9d& h, double sigma)
+{
+    const double excess = sampsonSum(p.points, unvecRowMajor(h), p.frame.s(), p.frame.sp()) -
+                          p.sampson;
+    return excess / (sigma * sigma);
+}
+
+// A plane restricted to the shared motion loses 5 of its 8 degrees of freedom: planeConsistency
+// is about chi^2_5 when it shares the motion; above this 0.999 quantile, it does not.
+double consistencyThreshold()
+{
+    return chiSquareQuantile(5.0, 3.09);
+}
+
+// The translation in pixels of view 2, t_pixel ~ Tp^-1 t, unit norm, sign fixed by its largest
+// entry.
+void reportTranslation(const Eigen::Vector3d& tPixel, RefineHomographiesReport& report)
+{
+    Eigen::Vector3d t = tPixel.normalized();
+    Eigen::Index big;
+    t.cwiseAbs().maxCoeff(&big);
+    if (t[big] < 0)
+        t = -t;
+    eigen2cv(t, report.t);
+}
+
+// What the BUNDLE and ML refinements take over from the SUBSPACE estimate.
+struct JointState
+{
+    Frame f;
+    std::vector<PlanePoints> planes;  // in f
+    bool single = false;              // one homography for all planes: `h` has one entry
+    std::vector<Vector9d> h;          // the joint homography when `single`
+    std::vector<CoreModel> solutions; // (8) from each initialization, in f
+};
+
 Estimates estimateJointly(const std::vector<PlanePoints>& pixelPlanes,
+                          const std::vector<PlaneDlt>& dlts,
                           const RefineHomographiesParams& params,
-                          RefineHomographiesReport& report)
+                          RefineHomographiesReport& report, JointState* state = nullptr)
 {
     const int n = (int)pixelPlanes.size();
     // Step 1: the joint frame.
@@ -272,9 +336,14 @@ Estimates estimateJointly(const std::vector<PlanePoints>& pixelPlanes,
     eigen2cv(f.Tp, report.normalization[1]);
     const std::vector<PlanePoints> planes = normalizePlanes(pixelPlanes, f.T, f.Tp);
 
+    if (state)
+    {
+        state->f = f;
+        state->planes = planes;
+    }
+
     // Step 2a: normalized DLT of every plane with its covariance, in the joint frame.
-    const std::vector<PlaneDlt> dlts = perPlaneDlt(pixelPlanes);
-    const NoiseLevels nl = noiseLevels(dlts);
+    const NoiseLevels nl = sampsonNoiseLevels(dlts);
     report.sigmas = nl.sigma;
     std::vector<Vector9d> h(n);
     std::vector<Matrix9d> cov(n);
@@ -297,6 +366,11 @@ Estimates estimateJointly(const std::vector<PlanePoints>& pixelPlanes,
     {
         report.status |= REFINE_HOMOGRAPHIES_SINGLE_HOMOGRAPHY;
         const double sigma = std::sqrt(jointSampson / std::max(1, 2 * all.size() - 8));
+        if (state)
+        {
+            state->single = true;
+            state->h.assign(1, joint.h);
+        }
         return Estimates(n, inFrame(dltEstimate(all, joint, f, sigma), f, Frame::pixels()));
     }
 
@@ -331,7 +405,7 @@ Estimates estimateJointly(const std::vector<PlanePoints>& pixelPlanes,
     // sigma_i^2 chi^2_5. A plane above the 0.999 quantile has its covariance inflated by the
     // excess, and (8) is solved again (at most kRounds times).
     const int kRounds = 10;
-    const double kExpected = 5.0, kThreshold = chiSquareQuantile(5.0, 3.09);
+    const double kExpected = 5.0, kThreshold = consistencyThreshold();
     Eigen::Vector3d epipole;
     bool haveEpipole = false;
     if (params.initialization & REFINE_HOMOGRAPHIES_INIT_EPIPOLE)
@@ -348,7 +422,10 @@ Estimates estimateJointly(const std::vector<PlanePoints>& pixelPlanes,
     report.planeConsistency.assign(n, 0.0);
     for (int round = 0;; round++)
     {
-        best = solveCore(h, cov, haveEpipole ? &epipole : nullptr, params, report);
+        if (state)
+            state->solutions.clear();
+        best = solveCore(h, cov, haveEpipole ? &epipole : nullptr, params, report,
+                         state ? &state->solutions : nullptr);
         U = subspaceBasis(best.model);
         double worst = 0;
         for (int i = 0; i < n; i++)
@@ -357,9 +434,7 @@ Estimates estimateJointly(const std::vector<PlanePoints>& pixelPlanes,
             Uown[i] = frameChange(f, p.frame) * U;
             sub[i] = subspaceConstrainedDlt(p.points, Uown[i]);
             hOwn[i] = Uown[i] * sub[i].x;
-            const double excess = sampsonSum(p.points, unvecRowMajor(hOwn[i]), p.frame.s(),
-                                             p.frame.sp()) - p.sampson;
-            report.planeConsistency[i] = excess / (nl.weightSigma[i] * nl.weightSigma[i]);
+            report.planeConsistency[i] = planeConsistency(p, hOwn[i], nl.weightSigma[i]);
             worst = std::max(worst, report.planeConsistency[i]);
         }
         if (worst < kThreshold || round == kRounds)
@@ -392,13 +467,243 @@ Estimates estimateJointly(const std::vector<PlanePoints>& pixelPlanes,
         e.covariance = U * Cx * U.transpose();
         out[i] = inFrame(e, f, Frame::pixels());
     }
-    // The translation in pixels of view 2: t_pixel ~ T'^-1 t, sign fixed by its largest entry.
-    Eigen::Vector3d t = (f.Tp.inverse() * best.model.t).normalized();
-    Eigen::Index big;
-    t.cwiseAbs().maxCoeff(&big);
-    if (t[big] < 0)
-        t = -t;
-    eigen2cv(t, report.t);
+    reportTranslation(f.Tp.inverse() * best.model.t, report);
+    return out;
+}
+
+
+// The paper's sigma_i under (18): each plane's symmetric transfer error at its own DLT, over
+// 2 (p_i - 4) degrees of freedom.
+NoiseLevels transferNoiseLevels(const std::vector<PlanePoints>& pixelPlanes,
+                                const std::vector<PlaneDlt>& dlts)
+{
+    std::vector<double> sums;
+    std::vector<int> dofs;
+    for (size_t i = 0; i < dlts.size(); i++)
+    {
+        const Eigen::Matrix3d H =
+            unvecRowMajor(frameChange(dlts[i].frame, Frame::pixels()) * dlts[i].dlt.h);
+        const Eigen::Matrix3d Hinv = H.inverse();
+        double sum = 0;
+        for (int j = 0; j < pixelPlanes[i].size(); j++)
+            sum += symmetricTransfer2(H, Hinv, pixelPlanes[i].src.col(j),
+                                      pixelPlanes[i].dst.col(j));
+        sums.push_back(sum);
+        dofs.push_back(dlts[i].dof());
+    }
+    return noiseLevels(sums, dofs);
+}
+
+// A Core solution as a motion: column i is u d_i + U_t v_i, i.e. H_i ~ A + t (v_i / d_i)^T with
+// A = unvec(u).
+MotionModel motionFromCore(const CoreModel& c)
+{
+    MotionModel m;
+    m.A = unvecRowMajor(c.u);
+    m.t = c.t;
+    const double dMax = c.d.cwiseAbs().maxCoeff();
+    for (size_t i = 0; i < c.v.size(); i++)
+    {
+        if (!(std::abs(c.d[i]) > 1e-12 * dMax))
+            CV_Error_(Error::StsBadArg, ("srcPoints[%d]: the starting homography of this plane "
+                                         "is of the form t v^T (rank one) for the translation "
+                                         "found; no motion can start from it", (int)i));
+        m.v.push_back(c.v[i] / c.d[i]);
+    }
+    return m;
+}
+
+// The calibrated motion (R, |t| = 1, v_i) closest to a general one in the frame of the points:
+// in camera coordinates A_c = post^-1 A pre^-1, t_c = post^-1 t, v_c = pre^-T v; R from
+// rotationsFromMotion (either of the twisted pair, which induce the same homographies), then
+// each v_i for that R.
+MotionModel calibratedFromGeneral(const MotionModel& m, const Calibration& c)
+{
+    const Eigen::Matrix3d postInv = c.post.inverse(), preInv = c.pre.inverse();
+    const Eigen::Matrix3d Ac = postInv * m.A * preInv;
+    const Eigen::Vector3d tc = (postInv * m.t).normalized();
+    MotionModel out;
+    out.A = rotationsFromMotion(Ac, tc)[0];
+    out.t = tc;
+    for (const Eigen::Vector3d& v : m.v)
+    {
+        const Eigen::Matrix3d G = postInv * (m.A + m.t * v.transpose()) * preInv;
+        out.v.push_back(planeVectorFor(G, out.A, out.t));
+    }
+    return out;
+}
+
+struct CameraMatrices
+{
+    bool given = false;
+    Eigen::Matrix3d K1, K2;
+};
+
+CameraMatrices readCameraMatrices(const RefineHomographiesParams& params)
+{
+    CameraMatrices k;
+    if (params.cameraMatrix1.empty())
+        return k; // validateParams checked that both are given or neither
+    k.given = true;
+    cv2eigen(params.cameraMatrix1, k.K1);
+    cv2eigen(params.cameraMatrix2, k.K2);
+    return k;
+}
+
+// The starts of the refinement, in the joint frame js.f: the solution of (8) from each
+// initialization (SUBSPACE), or the motion closest to the DLT or caller's homographies with t
+// from them (M for n >= 3, else the epipole).
+std::vector<MotionModel> refinementStarts(const std::vector<PlanePoints>& pixelPlanes,
+                                          const std::vector<PlaneDlt>& dlts,
+                                          const std::vector<Eigen::Matrix3d>& initialHomographies,
+                                          const RefineHomographiesParams& params,
+                                          RefineHomographiesReport& report, JointState& js,
+                                          Estimates& out)
+{
+    const int n = (int)pixelPlanes.size();
+    std::vector<MotionModel> starts;
+    if (params.refinementStart == REFINE_HOMOGRAPHIES_START_SUBSPACE)
+    {
+        out = estimateJointly(pixelPlanes, dlts, params, report, &js);
+        if (!js.single)
+        {
+            for (const CoreModel& c : js.solutions)
+                starts.push_back(motionFromCore(c));
+            return starts;
+        }
+        // One homography explains all planes (weak parallax): the refinement still estimates
+        // the motion, from that homography for every plane (v_i = 0) and t the epipole (any
+        // direction when F is undetermined).
+        report.status &= ~REFINE_HOMOGRAPHIES_SINGLE_HOMOGRAPHY;
+        MotionModel m;
+        m.A = unvecRowMajor(js.h[0]);
+        if (!epipoleFromFundamental(concatenatePlanes(js.planes), m.t))
+            m.t = Eigen::Vector3d(0, 0, 1);
+        m.v.assign(n, Eigen::Vector3d::Zero());
+        starts.push_back(m);
+        return starts;
+    }
+    if (!jointNormalization(pixelPlanes, js.f.T, js.f.Tp))
+        checkPlaneDetermined(0, 0);
+    report.normalization.resize(2);
+    eigen2cv(js.f.T, report.normalization[0]);
+    eigen2cv(js.f.Tp, report.normalization[1]);
+    js.planes = normalizePlanes(pixelPlanes, js.f.T, js.f.Tp);
+    out = estimateDltMethod(dlts, report);
+    std::vector<Vector9d> h(n);
+    std::vector<Matrix9d> cov(n);
+    for (int i = 0; i < n; i++)
+    {
+        const Vector9d hi = params.refinementStart == REFINE_HOMOGRAPHIES_START_DLT
+                                ? dlts[i].dlt.h
+                                : frameChange(Frame::pixels(), dlts[i].frame) *
+                                      vecRowMajor(initialHomographies[i]);
+        const HomographyEstimate e =
+            inFrame({hi.normalized(), dltEstimate(dlts[i].points, dlts[i].dlt, dlts[i].frame,
+                                                  report.sigmas[i]).covariance},
+                    dlts[i].frame, js.f);
+        h[i] = e.h;
+        cov[i] = e.covariance;
+    }
+    Eigen::Vector3d t;
+    if (n >= 3)
+        t = translationFromHomographies(h, cov, false).t;
+    else if (!epipoleFromFundamental(concatenatePlanes(js.planes), t))
+        CV_Error(Error::StsBadArg, kNoEpipoleForTwoPlanes);
+    starts.push_back(motionFromCore(initialModel(h, t)));
+    return starts;
+}
+
+// BUNDLE and ML: refineMotion with the method's cost over all planes from every start, the
+// lowest objective kept.
+Estimates estimateByRefinement(const std::vector<PlanePoints>& pixelPlanes,
+                               const std::vector<PlaneDlt>& dlts,
+                               const std::vector<Eigen::Matrix3d>& initialHomographies,
+                               const RefineHomographiesParams& params,
+                               RefineHomographiesReport& report)
+{
+    const int n = (int)pixelPlanes.size();
+    JointState js;
+    Estimates out;
+    std::vector<MotionModel> starts =
+        refinementStarts(pixelPlanes, dlts, initialHomographies, params, report, js, out);
+
+    const NoiseLevels nl = sampsonNoiseLevels(dlts);
+    RefinementOptions options;
+    options.cost = params.method == REFINE_HOMOGRAPHIES_ML ? RefinementCost::Sampson
+                                                           : RefinementCost::SymmetricTransfer;
+    if (params.method == REFINE_HOMOGRAPHIES_ML)
+        options.sigmas = nl.weightSigma;
+    if (params.method == REFINE_HOMOGRAPHIES_BUNDLE &&
+        params.bundleObjective == REFINE_HOMOGRAPHIES_TRANSFER_WEIGHTED)
+        options.sigmas = transferNoiseLevels(pixelPlanes, dlts).weightSigma;
+    const TermCriteria& c = params.refinementCriteria;
+    options.maxIterations = (c.type & TermCriteria::COUNT) ? c.maxCount : 500;
+    options.epsilon = (c.type & TermCriteria::EPS) ? c.epsilon : 0.0;
+    const CameraMatrices K = readCameraMatrices(params);
+    Calibration cal;
+    if (K.given)
+    {
+        cal.post = js.f.Tp * K.K2;
+        cal.pre = K.K1.inverse() * js.f.T.inverse();
+        options.calibration = &cal;
+        for (MotionModel& m : starts)
+            m = calibratedFromGeneral(m, cal);
+    }
+    const Eigen::Matrix3d post = K.given ? cal.post : Eigen::Matrix3d::Identity();
+    const Eigen::Matrix3d pre = K.given ? cal.pre : Eigen::Matrix3d::Identity();
+
+    RefinementResult r;
+    for (size_t k = 0; k < starts.size(); k++)
+    {
+        const RefinementResult rk = refineMotion(js.planes, js.f, starts[k], options);
+        if (k == 0 || rk.finalCost < r.finalCost)
+            r = rk;
+    }
+    // How much the refined motion costs each plane (reported only: the Sampson minimum of a
+    // strongly perspective plane is approximate, and planes are not excluded on this basis).
+    report.planeConsistency.resize(n);
+    for (int i = 0; i < n; i++)
+    {
+        const Vector9d h = vecRowMajor(post * r.model.homography(i) * pre);
+        report.planeConsistency[i] =
+            planeConsistency(dlts[i], (frameChange(js.f, dlts[i].frame) * h).normalized(),
+                             nl.weightSigma[i]);
+    }
+    // Every plane now has the refined motion's homography, whatever the SUBSPACE start did.
+    report.status &= ~REFINE_HOMOGRAPHIES_INCONSISTENT_PLANE;
+    report.refinementInitialCost = r.initialCost;
+    report.refinementCost = r.finalCost;
+    report.refinementIterations = r.iterations;
+    if (!r.converged)
+        report.status |= REFINE_HOMOGRAPHIES_REFINEMENT_NOT_CONVERGED;
+
+    // Each plane's homography with the first-order covariance of its DLT constrained to the
+    // refined motion's subspace [A, t kron I_3] (in the joint frame).
+    CoreModel motion;
+    motion.u = vecRowMajor(post * r.model.A * pre).normalized();
+    motion.t = post * r.model.t;
+    const Matrix94d U = subspaceBasis(motion);
+    for (int i = 0; i < n; i++)
+    {
+        const Vector9d h = vecRowMajor(post * r.model.homography(i) * pre).normalized();
+        const PlaneDlt& p = dlts[i];
+        const Eigen::MatrixXd Uown = frameChange(js.f, p.frame) * U;
+        const NullVector sub = subspaceConstrainedDlt(p.points, Uown);
+        HomographyEstimate e;
+        e.h = h.dot(U * sub.x) < 0 ? Vector9d(-h) : h;
+        e.covariance = U * nullVectorCovariance(p.points, Uown, sub, report.sigmas[i],
+                                                p.frame.s(), p.frame.sp()) * U.transpose();
+        out[i] = inFrame(e, js.f, Frame::pixels());
+    }
+    eigen2cv(Eigen::MatrixXd(U), report.subspace);
+    reportTranslation(js.f.Tp.inverse() * motion.t, report);
+    if (K.given)
+    {
+        const MotionModel m = frontFacingMotion(pixelPlanes, K.K1, r.model);
+        eigen2cv(m.A, report.rotation);
+        eigen2cv(m.t, report.translation);
+    }
     return out;
 }
 
@@ -417,9 +722,16 @@ double refineHomographies(InputArrayOfArrays srcPoints, InputArrayOfArrays dstPo
     validateParams(params, n);
 
     report = RefineHomographiesReport();
+    const bool refine = params.method == REFINE_HOMOGRAPHIES_BUNDLE ||
+                        params.method == REFINE_HOMOGRAPHIES_ML;
+    std::vector<Eigen::Matrix3d> initial;
+    if (refine && params.refinementStart == REFINE_HOMOGRAPHIES_START_INITIAL)
+        initial = readInitialHomographies(initialHomographies, n);
+    const std::vector<PlaneDlt> dlts = perPlaneDlt(planes);
     const Estimates est = params.method == REFINE_HOMOGRAPHIES_DLT
-                              ? estimateDltMethod(planes, report)
-                              : estimateJointly(planes, params, report);
+                              ? estimateDltMethod(dlts, report)
+                          : refine ? estimateByRefinement(planes, dlts, initial, params, report)
+                                   : estimateJointly(planes, dlts, params, report);
     report.message = statusMessage(report.status);
 
     std::vector<Mat> H(n);

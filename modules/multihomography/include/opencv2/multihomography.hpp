@@ -48,8 +48,42 @@ enum RefineHomographiesMethod
     REFINE_HOMOGRAPHIES_RANK4 = 1,
     //! The joint estimator of @cite ChenSuter2009 (Sect. 4.2): covariance-weighted rank-one
     //! decomposition, then a subspace-constrained DLT per plane. The default.
-    REFINE_HOMOGRAPHIES_SUBSPACE = 2
-    // Value 3 is reserved for bundle adjustment.
+    REFINE_HOMOGRAPHIES_SUBSPACE = 2,
+    //! Bundle adjustment over the motion (Sect. 5 of @cite ChenSuter2009): minimizes the
+    //! symmetric transfer error (18) (or (17), see RefineHomographiesParams::bundleObjective)
+    //! over \f$A, t, v_i\f$ with \f$\mathcal{H}_i \sim A + t v_i^T\f$, started from the SUBSPACE
+    //! estimate unless RefineHomographiesParams::refinementStart says otherwise; the pipeline the
+    //! paper recommends.
+    REFINE_HOMOGRAPHIES_BUNDLE = 3,
+    //! Joint maximum-likelihood (Gold Standard) refinement, beyond the paper: minimizes
+    //! \f$\sum_i \sum_j e_{ij}^2 / \hat\sigma_i^2\f$ over \f$A, t, v_i\f$, where \f$e_{ij}\f$ is
+    //! the Sampson approximation @cite HartleyZisserman2003 of the distance from correspondence j
+    //! to the nearest pair of points that \f$\mathcal{H}_i\f$ maps exactly onto each other, so
+    //! that every plane's corrected points obey one shared motion (3n + 7 unknowns). Started like
+    //! BUNDLE.
+    REFINE_HOMOGRAPHIES_ML = 4
+};
+
+//! Objectives of the BUNDLE method; the values are the paper's suffixes (BA-...-0, BA-...-1).
+enum RefineHomographiesBundleObjective
+{
+    //! Objective (18): each plane's symmetric transfer error divided by \f$\sigma_i^2\f$,
+    //! \f$\sigma_i\f$ estimated from the plane's DLT residuals and held fixed (the default).
+    REFINE_HOMOGRAPHIES_TRANSFER_WEIGHTED = 0,
+    //! Objective (17): the plain sum of the symmetric transfer errors; favours the noisiest plane.
+    REFINE_HOMOGRAPHIES_TRANSFER = 1
+};
+
+//! Where the BUNDLE and ML refinements start.
+enum RefineHomographiesStart
+{
+    //! From the SUBSPACE estimate (the paper's BA-pro; the default).
+    REFINE_HOMOGRAPHIES_START_SUBSPACE = 0,
+    //! From the independent normalized DLT homographies (BA-DLT).
+    REFINE_HOMOGRAPHIES_START_DLT = 1,
+    //! From the caller's `initialHomographies` of refineHomographiesWithReport (e.g. RANSAC
+    //! results or, in experiments, the ground truth: BA-GT).
+    REFINE_HOMOGRAPHIES_START_INITIAL = 2
 };
 
 //! Initial translations tried by the SUBSPACE estimator (bit flags).
@@ -96,7 +130,11 @@ enum RefineHomographiesStatus
     //! After the reweighting, some plane still fitted the subspace far worse than its noise
     //! allows (planeConsistency above the 0.999 quantile of chi^2_5), or its constrained
     //! homography was singular: that plane received its own normalized DLT homography.
-    REFINE_HOMOGRAPHIES_INCONSISTENT_PLANE = 32
+    REFINE_HOMOGRAPHIES_INCONSISTENT_PLANE = 32,
+    //! The BUNDLE or ML refinement stopped at refinementCriteria.maxCount before meeting
+    //! refinementCriteria.epsilon, or could not evaluate its start (a point mapped to infinity;
+    //! the start is then returned).
+    REFINE_HOMOGRAPHIES_REFINEMENT_NOT_CONVERGED = 64
 };
 
 /** @brief Parameters of cv::refineHomographies.
@@ -124,6 +162,22 @@ struct CV_EXPORTS_W_SIMPLE RefineHomographiesParams
     //! homography of its plane; used only when initial homographies are given without masks.
     //! 3 by default.
     CV_PROP_RW double inlierThreshold;
+    //! Objective of the BUNDLE method, a cv::RefineHomographiesBundleObjective;
+    //! REFINE_HOMOGRAPHIES_TRANSFER_WEIGHTED (18) by default.
+    CV_PROP_RW int bundleObjective;
+    //! Start of the BUNDLE and ML refinements, a cv::RefineHomographiesStart;
+    //! REFINE_HOMOGRAPHIES_START_SUBSPACE by default.
+    CV_PROP_RW int refinementStart;
+    //! Termination of the BUNDLE and ML refinements (Levenberg-Marquardt): stop when an accepted
+    //! step changes the objective by less than epsilon in absolute value (1e-10, as the paper)
+    //! or after maxCount iterations (500).
+    CV_PROP_RW TermCriteria refinementCriteria;
+    //! Optional 3x3 camera matrices \f$K, K'\f$ of the two views (both or neither). When given,
+    //! BUNDLE and ML refine a calibrated motion, \f$\mathcal{H}_i \sim K'(R + t v_i^T)K^{-1}\f$
+    //! with \f$R\f$ a rotation (3n + 5 unknowns), and the report gives \f$R\f$ and \f$t\f$.
+    //! Other methods ignore them.
+    CV_PROP_RW Mat cameraMatrix1;
+    CV_PROP_RW Mat cameraMatrix2;
 };
 
 /** @brief What cv::refineHomographies found, besides the homographies.
@@ -175,6 +229,18 @@ struct CV_EXPORTS_W_SIMPLE RefineHomographiesReport
     CV_PROP_RW int status;
     //! Human-readable description of `status`.
     CV_PROP_RW String message;
+    //! BUNDLE and ML: the refinement's objective ((17), (18) or the weighted Sampson error; in
+    //! pixels^2 for (17), dimensionless otherwise) at the start and at the solution, and its
+    //! Levenberg-Marquardt iterations; -1, -1, 0 for the other methods.
+    CV_PROP_RW double refinementInitialCost;
+    CV_PROP_RW double refinementCost;
+    CV_PROP_RW int refinementIterations;
+    //! BUNDLE and ML with camera matrices: the rotation \f$R\f$ (3x3 CV_64F) and unit
+    //! translation \f$t\f$ (3x1 CV_64F) of the second camera, \f$X' = R X + t\f$, chosen among
+    //! the motions that induce the same homographies (t <-> -t, and the "twisted pair") so that
+    //! most points lie in front of both cameras; empty otherwise.
+    CV_PROP_RW Mat rotation;
+    CV_PROP_RW Mat translation;
 };
 
 /** @brief Jointly refines the homographies of several planes seen in the same two views.
