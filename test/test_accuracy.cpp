@@ -246,8 +246,11 @@ TEST_P(MultiHomography_RefinementAccuracy, bundle_and_ml_against_dlt)
     // end up worse than their own DLT. Here at r = 5; at r = 3 they are still better (printed).
     if (ratio == 5)
         EXPECT_GT(mean(ba1.planes12), mean(dlt.planes12));
-    // The ML refinement is NOT more accurate than BA (18) here (see the printed means); what
-    // holds is that it beats the DLT, in mean on planes 1-2 and in median on every plane.
+    // The ML refinement (started from BA (18)) against BA (18): equal within 0.1 % at r = 1
+    // and 3, 24 % lower mean at r = 5 (fewer failures on the noisy plane), but slightly higher
+    // medians on the noisy plane (printed). Asserted: no worse than BA (18) by more than 1 % in
+    // the mean over all planes, and better than the DLT.
+    EXPECT_LE(all(ml), 1.01 * all(ba0));
     EXPECT_LT(mean(ml.planes12), mean(dlt.planes12));
     EXPECT_LT(median(ml.planes12), median(dlt.planes12));
     EXPECT_LT(median(ml.plane3), median(dlt.plane3));

@@ -23,21 +23,30 @@ static void writeMats(FileStorage& fs, const char* name, const std::vector<Mat>&
 
 static void writeCase(FileStorage& fs, const char* name, const std::vector<Mat>& src,
                       const std::vector<Mat>& dst, const RefineHomographiesParams& p,
-                      bool withReport, const std::vector<Mat>& masks = std::vector<Mat>())
+                      bool withReport, const std::vector<Mat>& masks = std::vector<Mat>(),
+                      const std::vector<Mat>& initial = std::vector<Mat>())
 {
     std::vector<Mat> H;
     RefineHomographiesReport r;
-    const double error = withReport ? refineHomographies(src, dst, H, r, p, masks)
+    const double error = withReport ? refineHomographies(src, dst, H, r, p, masks, initial)
                                     : refineHomographies(src, dst, H, p);
     fs << "{" << "name" << name << "withReport" << (int)withReport;
     fs << "params" << "{" << "method" << p.method << "criteria" << "{" << "type"
        << p.criteria.type << "maxCount" << p.criteria.maxCount << "epsilon" << p.criteria.epsilon
        << "}" << "weighted" << (int)p.weighted << "initialization" << p.initialization
-       << "solver" << p.solver << "inlierThreshold" << p.inlierThreshold << "}";
+       << "solver" << p.solver << "inlierThreshold" << p.inlierThreshold << "bundleObjective"
+       << p.bundleObjective << "refinementStart" << p.refinementStart << "refinementCriteria"
+       << "{" << "type" << p.refinementCriteria.type << "maxCount"
+       << p.refinementCriteria.maxCount << "epsilon" << p.refinementCriteria.epsilon << "}";
+    if (!p.cameraMatrix1.empty())
+        fs << "cameraMatrix1" << p.cameraMatrix1 << "cameraMatrix2" << p.cameraMatrix2;
+    fs << "}";
     writeMats(fs, "srcPoints", src);
     writeMats(fs, "dstPoints", dst);
     if (!masks.empty())
         writeMats(fs, "masks", masks);
+    if (!initial.empty())
+        writeMats(fs, "initialHomographies", initial);
     fs << "error" << error;
     writeMats(fs, "homographies", H);
     if (withReport)
@@ -49,7 +58,9 @@ static void writeCase(FileStorage& fs, const char* name, const std::vector<Mat>&
            << "objectiveFromEpipole" << r.objectiveFromEpipole << "sigmas" << Mat(r.sigmas);
         writeMats(fs, "covariances", r.covariances);
         fs << "planeConsistency" << Mat(r.planeConsistency) << "status" << r.status << "message"
-           << r.message << "}";
+           << r.message << "refinementInitialCost" << r.refinementInitialCost << "refinementCost"
+           << r.refinementCost << "refinementIterations" << r.refinementIterations << "rotation"
+           << r.rotation << "translation" << r.translation << "}";
     }
     fs << "}";
 }
@@ -99,6 +110,25 @@ int main(int argc, char** argv)
     }
     writeCase(fs, "subspace_masks", sc.srcPoints, sc.dstPoints, RefineHomographiesParams(), true,
               masks);
+    p = RefineHomographiesParams();
+    p.method = REFINE_HOMOGRAPHIES_BUNDLE;
+    writeCase(fs, "bundle_default", sc.srcPoints, sc.dstPoints, p, true);
+    p.bundleObjective = REFINE_HOMOGRAPHIES_TRANSFER;
+    p.refinementStart = REFINE_HOMOGRAPHIES_START_DLT;
+    writeCase(fs, "bundle_17_from_dlt", sc.srcPoints, sc.dstPoints, p, true);
+    p = RefineHomographiesParams();
+    p.method = REFINE_HOMOGRAPHIES_ML;
+    writeCase(fs, "ml", sc.srcPoints, sc.dstPoints, p, true);
+    p.refinementStart = REFINE_HOMOGRAPHIES_START_INITIAL;
+    std::vector<Mat> all;
+    for (const Mat& s : sc.srcPoints)
+        all.push_back(Mat(s.rows, 1, CV_8U, Scalar(1)));
+    writeCase(fs, "ml_from_truth", sc.srcPoints, sc.dstPoints, p, true, all, sc.homographies);
+    p = RefineHomographiesParams();
+    p.method = REFINE_HOMOGRAPHIES_BUNDLE;
+    p.cameraMatrix1 = (Mat_<double>(3, 3) << 500, 0, 0, 0, 500, 0, 0, 0, 1);
+    p.cameraMatrix2 = p.cameraMatrix1;
+    writeCase(fs, "bundle_calibrated", sc.srcPoints, sc.dstPoints, p, true);
     fs << "]";
     return 0;
 }

@@ -4,7 +4,7 @@
 
 #include "precomp.hpp"
 #include "bundle_adjustment.hpp"
-#include "cost_sampson.hpp"
+#include "cost_gold_standard.hpp"
 #include "cost_transfer.hpp"
 
 #include <ceres/ceres.h>
@@ -20,31 +20,27 @@ namespace cv { namespace multihomography { namespace detail {
 
 namespace {
 
-// H = A + t v^T (A row-major, 9 parameters), then the per-correspondence cost.
-template <class Cost>
-struct GeneralMotionResidual
+// The homography of a general motion: H = A + t v^T (A row-major, 9 parameters).
+struct GeneralMotion
 {
-    explicit GeneralMotionResidual(const Cost& cost) : cost_(cost) {}
+    enum { kSize = 9 };
 
     template <typename T>
-    bool operator()(const T* a, const T* t, const T* v, T* r) const
+    void operator()(const T* a, const T* t, const T* v, T* H) const
     {
-        T H[9];
         for (int i = 0; i < 3; i++)
             for (int j = 0; j < 3; j++)
                 H[3 * i + j] = a[3 * i + j] + t[i] * v[j];
-        return cost_(H, r);
     }
-
-private:
-    Cost cost_;
 };
 
-// H = post (R(q) + t v^T) pre with R the rotation of the quaternion q (4 parameters).
-template <class Cost>
-struct CalibratedMotionResidual
+// The homography of a calibrated motion in the frame of the points: H = post (R(q) + t v^T) pre
+// with R the rotation of the quaternion q (4 parameters).
+struct CalibratedMotion
 {
-    CalibratedMotionResidual(const Cost& cost, const Calibration& c) : cost_(cost)
+    enum { kSize = 4 };
+
+    explicit CalibratedMotion(const Calibration& c)
     {
         for (int i = 0; i < 3; i++)
             for (int j = 0; j < 3; j++)
@@ -55,14 +51,14 @@ struct CalibratedMotionResidual
     }
 
     template <typename T>
-    bool operator()(const T* q, const T* t, const T* v, T* r) const
+    void operator()(const T* q, const T* t, const T* v, T* H) const
     {
         T G[9];
         ceres::QuaternionToRotation(q, G); // row-major
         for (int i = 0; i < 3; i++)
             for (int j = 0; j < 3; j++)
                 G[3 * i + j] += t[i] * v[j];
-        T PG[9], H[9];
+        T PG[9];
         for (int i = 0; i < 3; i++)
             for (int j = 0; j < 3; j++)
                 PG[3 * i + j] = post_[3 * i] * G[j] + post_[3 * i + 1] * G[3 + j] +
@@ -71,23 +67,79 @@ struct CalibratedMotionResidual
             for (int j = 0; j < 3; j++)
                 H[3 * i + j] = PG[3 * i] * pre_[j] + PG[3 * i + 1] * pre_[3 + j] +
                                PG[3 * i + 2] * pre_[6 + j];
+    }
+
+private:
+    double post_[9], pre_[9];
+};
+
+// One correspondence's residual: the motion's homography, then the cost on it.
+template <class Motion, class Cost>
+struct MotionResidual
+{
+    MotionResidual(const Motion& motion, const Cost& cost) : motion_(motion), cost_(cost) {}
+
+    template <typename T>
+    bool operator()(const T* m, const T* t, const T* v, T* r) const
+    {
+        T H[9];
+        motion_(m, t, v, H);
         return cost_(H, r);
     }
 
 private:
+    Motion motion_;
     Cost cost_;
-    double post_[9], pre_[9];
 };
 
-template <class Cost>
-ceres::CostFunction* motionCost(const Cost& cost, const Calibration* calibration)
+// The same with the latent corrected point y of GoldStandardCost as a fourth block.
+template <class Motion>
+struct LatentMotionResidual
 {
-    if (calibration)
-        return new ceres::AutoDiffCostFunction<CalibratedMotionResidual<Cost>,
-                                               Cost::kResiduals, 4, 3, 3>(
-            new CalibratedMotionResidual<Cost>(cost, *calibration));
-    return new ceres::AutoDiffCostFunction<GeneralMotionResidual<Cost>, Cost::kResiduals, 9, 3,
-                                           3>(new GeneralMotionResidual<Cost>(cost));
+    LatentMotionResidual(const Motion& motion, const GoldStandardCost& cost)
+        : motion_(motion), cost_(cost)
+    {
+    }
+
+    template <typename T>
+    bool operator()(const T* m, const T* t, const T* v, const T* y, T* r) const
+    {
+        T H[9];
+        motion_(m, t, v, H);
+        return cost_(H, y, r);
+    }
+
+private:
+    Motion motion_;
+    GoldStandardCost cost_;
+};
+
+template <class Motion, class Cost>
+ceres::CostFunction* motionCost(const Motion& motion, const Cost& cost)
+{
+    return new ceres::AutoDiffCostFunction<MotionResidual<Motion, Cost>, Cost::kResiduals,
+                                           Motion::kSize, 3, 3>(
+        new MotionResidual<Motion, Cost>(motion, cost));
+}
+
+template <class Motion>
+ceres::CostFunction* latentMotionCost(const Motion& motion, const GoldStandardCost& cost)
+{
+    return new ceres::AutoDiffCostFunction<LatentMotionResidual<Motion>,
+                                           GoldStandardCost::kResiduals, Motion::kSize, 3, 3, 2>(
+        new LatentMotionResidual<Motion>(motion, cost));
+}
+
+// The cost function of one correspondence for the chosen cost and motion.
+template <class Motion>
+ceres::CostFunction* correspondenceCost(const Motion& motion, RefinementCost cost,
+                                        const Eigen::Vector2d& x, const Eigen::Vector2d& xp,
+                                        double s, double sp, double sigma)
+{
+    if (cost == RefinementCost::GoldStandard)
+        return latentMotionCost(motion, GoldStandardCost(x, xp, 1 / (s * sigma),
+                                                         1 / (sp * sigma)));
+    return motionCost(motion, SymmetricTransferCost(x, xp, 1 / (s * sigma), 1 / (sp * sigma)));
 }
 
 // The paper's termination (Sect. 5.1.1): stop when an accepted step changes the objective by
@@ -273,25 +325,61 @@ RefinementResult refineMotion(const std::vector<PlanePoints>& planes, const Fram
         problem.SetParameterBlockConstant(tParam);
 
     const double s = f.s(), sp = f.sp();
+    const bool latent = options.cost == RefinementCost::GoldStandard;
+    // Each latent point of the Gold Standard starts at the measured point of the first view or
+    // at H^-1 x', whichever has the lower residual (a strongly perspective H, e.g. a small
+    // noisy plane, can map x far from x', or x' far from x).
+    std::vector<Eigen::Vector2d> y;
+    if (latent)
+        for (size_t k = 0; k < n; k++)
+        {
+            Eigen::Matrix3d H = m0.homography((int)k);
+            if (calibrated)
+                H = options.calibration->post * H * options.calibration->pre;
+            const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> Hr = H;
+            const Eigen::Matrix3d Hinv = H.inverse();
+            const double sigma = options.sigmas.empty() ? 1.0 : options.sigmas[k];
+            for (int j = 0; j < planes[k].size(); j++)
+            {
+                const Eigen::Vector2d x = planes[k].src.col(j), xp = planes[k].dst.col(j);
+                const GoldStandardCost cost(x, xp, 1 / (s * sigma), 1 / (sp * sigma));
+                Eigen::Vector2d best = x;
+                double bestCost = std::numeric_limits<double>::infinity();
+                for (const Eigen::Vector2d& c : {x, Eigen::Vector2d(
+                                                       (Hinv * xp.homogeneous()).hnormalized())})
+                {
+                    Eigen::Vector4d r;
+                    cost(Hr.data(), c.data(), r.data());
+                    if (r.allFinite() && r.squaredNorm() < bestCost)
+                    {
+                        best = c;
+                        bestCost = r.squaredNorm();
+                    }
+                }
+                y.push_back(best);
+            }
+        }
     double startCost = 0;
+    size_t point = 0;
     for (size_t k = 0; k < n; k++)
     {
         const double sigma = options.sigmas.empty() ? 1.0 : options.sigmas[k];
-        for (int j = 0; j < planes[k].size(); j++)
+        for (int j = 0; j < planes[k].size(); j++, point++)
         {
             const Eigen::Vector2d x = planes[k].src.col(j), xp = planes[k].dst.col(j);
             ceres::CostFunction* cost =
-                options.cost == RefinementCost::Sampson
-                    ? motionCost(SampsonCost(x, xp, s, sp, 1 / sigma), options.calibration)
-                    : motionCost(SymmetricTransferCost(x, xp, 1 / (s * sigma),
-                                                       1 / (sp * sigma)),
-                                 options.calibration);
-            problem.AddResidualBlock(cost, nullptr, motion, tParam, vParam[k].data());
+                calibrated ? correspondenceCost(CalibratedMotion(*options.calibration),
+                                                options.cost, x, xp, s, sp, sigma)
+                           : correspondenceCost(GeneralMotion(), options.cost, x, xp, s, sp,
+                                                sigma);
+            std::vector<double*> blocks = {motion, tParam, vParam[k].data()};
+            if (latent)
+                blocks.push_back(y[point].data());
+            problem.AddResidualBlock(cost, nullptr, blocks);
             // The objective at the start, evaluated here: a start that cannot be evaluated (a
             // point mapped to infinity) is returned as is (Ceres would fail on it, and log).
             double r[4];
-            const double* blocks[3] = {motion, tParam, vParam[k].data()};
-            if (!cost->Evaluate(blocks, r, nullptr))
+            if (!cost->Evaluate(blocks.data(), r, nullptr))
                 startCost = std::numeric_limits<double>::infinity();
             else
                 for (int i = 0; i < cost->num_residuals(); i++)
@@ -313,16 +401,19 @@ RefinementResult refineMotion(const std::vector<PlanePoints>& planes, const Fram
     ceres::Solver::Options so;
     so.minimizer_type = ceres::TRUST_REGION;
     so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-    // The v_i never share a residual: they are eliminated by the Schur complement, leaving a
-    // reduced system of the motion only. With no free v_i (one plane, general A) there is
-    // nothing to eliminate.
-    const bool schur = calibrated || n > 1;
+    // Schur complement: without latent points the v_i never share a residual and are
+    // eliminated, leaving a reduced system of the motion only (with no free v_i, one plane and
+    // a general A, there is nothing to eliminate); with latent points those are eliminated and
+    // the v_i stay in the reduced system with the motion.
+    const bool schur = latent || calibrated || n > 1;
     so.linear_solver_type = schur ? ceres::DENSE_SCHUR : ceres::DENSE_QR;
     if (schur)
     {
         auto* ordering = new ceres::ParameterBlockOrdering;
+        for (Eigen::Vector2d& p : y)
+            ordering->AddElementToGroup(p.data(), 0);
         for (size_t k = fixFirst ? 1 : 0; k < n; k++)
-            ordering->AddElementToGroup(vParam[k].data(), 0);
+            ordering->AddElementToGroup(vParam[k].data(), latent ? 1 : 0);
         ordering->AddElementToGroup(motion, 1);
         ordering->AddElementToGroup(tParam, 1);
         so.linear_solver_ordering.reset(ordering);

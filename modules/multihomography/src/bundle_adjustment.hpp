@@ -27,7 +27,7 @@ struct MotionModel
 enum class RefinementCost
 {
     SymmetricTransfer, //!< (17), or (18) with sigmas
-    Sampson            //!< the joint maximum-likelihood (Gold Standard) refinement
+    GoldStandard       //!< the reprojection error with latent corrected points (exact ML)
 };
 
 //! A calibrated motion: A = R is a rotation, and the homography in the frame of the points is
@@ -70,13 +70,14 @@ frame `f` (whose scales turn normalized distances into pixels), starting from `s
 
   min  sum_i sum_j  rho_ij(A + t v_i^T) / sigma_i^2,
 
-rho the symmetric transfer error (17)/(18) (SymmetricTransferCost) or the Sampson error
-(SampsonCost). Gauge: with a general A, (A, t, v_i) and (a A, b t, (a/b) v_i) or
+rho the symmetric transfer error (17)/(18) (SymmetricTransferCost) or the reprojection error
+with a latent corrected point per correspondence (GoldStandardCost; the points start at the measured
+ones). Gauge: with a general A, (A, t, v_i) and (a A, b t, (a/b) v_i) or
 (A + t w^T, t, v_i - w) give the same homographies; A and t are kept on unit spheres
 (ceres::SphereManifold) and v_0 = 0, which leaves the 3n + 7 essential unknowns. Calibrated, R is
 a unit quaternion (ceres::QuaternionManifold), t on the unit sphere, v_i free: 3n + 5 unknowns.
-The per-plane blocks v_i are eliminated by a Schur complement (DENSE_SCHUR), so an iteration costs
-O(points). */
+The per-plane blocks v_i (or, with latent points, those points) are eliminated by a Schur
+complement (DENSE_SCHUR), so an iteration costs O(points) (plus O(n^3) with latent points). */
 RefinementResult refineMotion(const std::vector<PlanePoints>& planes, const Frame& f,
                               const MotionModel& start, const RefinementOptions& options);
 

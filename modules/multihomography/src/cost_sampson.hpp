@@ -21,7 +21,7 @@ normalization scales (pixel noise -> normalized noise) of the two views:
 
   e^T C^-1 e = r^T r,   r = w L^-1 e,   L L^T = C (2x2 Cholesky),
 
-in pixels^2 (times w^2; the ML refinement uses w = 1 / sigma). Points are normalized, H
+in pixels^2 (times w^2). Points are normalized, H
 row-major. Returns false when C is not positive definite (H maps x to infinity and x' is
 degenerate), where the error is undefined. */
 struct SampsonCost

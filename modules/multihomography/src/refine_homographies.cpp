@@ -630,7 +630,7 @@ Estimates estimateByRefinement(const std::vector<PlanePoints>& pixelPlanes,
 
     const NoiseLevels nl = sampsonNoiseLevels(dlts);
     RefinementOptions options;
-    options.cost = params.method == REFINE_HOMOGRAPHIES_ML ? RefinementCost::Sampson
+    options.cost = params.method == REFINE_HOMOGRAPHIES_ML ? RefinementCost::GoldStandard
                                                            : RefinementCost::SymmetricTransfer;
     if (params.method == REFINE_HOMOGRAPHIES_ML)
         options.sigmas = nl.weightSigma;
@@ -653,12 +653,27 @@ Estimates estimateByRefinement(const std::vector<PlanePoints>& pixelPlanes,
     const Eigen::Matrix3d post = K.given ? cal.post : Eigen::Matrix3d::Identity();
     const Eigen::Matrix3d pre = K.given ? cal.pre : Eigen::Matrix3d::Identity();
 
+    // BUNDLE from every start, the lowest objective kept. ML continues from there: started
+    // directly from the SUBSPACE solution, the Gold Standard falls into poor local minima of the
+    // noisy plane now and then.
+    RefinementOptions bundle = options;
+    if (params.method == REFINE_HOMOGRAPHIES_ML)
+    {
+        bundle.cost = RefinementCost::SymmetricTransfer;
+        bundle.sigmas = transferNoiseLevels(pixelPlanes, dlts).weightSigma;
+    }
     RefinementResult r;
     for (size_t k = 0; k < starts.size(); k++)
     {
-        const RefinementResult rk = refineMotion(js.planes, js.f, starts[k], options);
+        const RefinementResult rk = refineMotion(js.planes, js.f, starts[k], bundle);
         if (k == 0 || rk.finalCost < r.finalCost)
             r = rk;
+    }
+    if (params.method == REFINE_HOMOGRAPHIES_ML)
+    {
+        const int bundleIterations = r.iterations;
+        r = refineMotion(js.planes, js.f, r.model, options);
+        r.iterations += bundleIterations;
     }
     // How much the refined motion costs each plane (reported only: the Sampson minimum of a
     // strongly perspective plane is approximate, and planes are not excluded on this basis).

@@ -55,12 +55,12 @@ enum RefineHomographiesMethod
     //! estimate unless RefineHomographiesParams::refinementStart says otherwise; the pipeline the
     //! paper recommends.
     REFINE_HOMOGRAPHIES_BUNDLE = 3,
-    //! Joint maximum-likelihood (Gold Standard) refinement, beyond the paper: minimizes
-    //! \f$\sum_i \sum_j e_{ij}^2 / \hat\sigma_i^2\f$ over \f$A, t, v_i\f$, where \f$e_{ij}\f$ is
-    //! the Sampson approximation @cite HartleyZisserman2003 of the distance from correspondence j
-    //! to the nearest pair of points that \f$\mathcal{H}_i\f$ maps exactly onto each other, so
-    //! that every plane's corrected points obey one shared motion (3n + 7 unknowns). Started like
-    //! BUNDLE.
+    //! Joint maximum-likelihood (Gold Standard) refinement, beyond the paper: minimizes the
+    //! reprojection error \f$\sum_i \sum_j (d(x_j, y_j)^2 + d(x'_j, \mathcal{H}_i y_j)^2) /
+    //! \hat\sigma_i^2\f$ over \f$A, t, v_i\f$ and one corrected point \f$y_j\f$ per correspondence
+    //! @cite HartleyZisserman2003 (Sect. 4.5), so that every plane's corrected points obey one
+    //! shared motion (3n + 7 motion unknowns; \f$\hat\sigma_i\f$ = RefineHomographiesReport::sigmas).
+    //! Started from the BUNDLE (18) solution.
     REFINE_HOMOGRAPHIES_ML = 4
 };
 

@@ -182,6 +182,15 @@ def test_enums():
     assert cv.REFINE_HOMOGRAPHIES_NO_EPIPOLE == 4
     assert cv.REFINE_HOMOGRAPHIES_MAX_ITERATIONS == 8
     assert cv.REFINE_HOMOGRAPHIES_PLANES_REWEIGHTED == 16
+    assert cv.REFINE_HOMOGRAPHIES_INCONSISTENT_PLANE == 32
+    assert cv.REFINE_HOMOGRAPHIES_REFINEMENT_NOT_CONVERGED == 64
+    assert cv.REFINE_HOMOGRAPHIES_BUNDLE == 3
+    assert cv.REFINE_HOMOGRAPHIES_ML == 4
+    assert cv.REFINE_HOMOGRAPHIES_TRANSFER_WEIGHTED == 0
+    assert cv.REFINE_HOMOGRAPHIES_TRANSFER == 1
+    assert cv.REFINE_HOMOGRAPHIES_START_SUBSPACE == 0
+    assert cv.REFINE_HOMOGRAPHIES_START_DLT == 1
+    assert cv.REFINE_HOMOGRAPHIES_START_INITIAL == 2
 
 
 def test_params_defaults():
@@ -192,6 +201,24 @@ def test_params_defaults():
     assert p.initialization == cv.REFINE_HOMOGRAPHIES_INIT_BOTH
     assert p.solver == cv.REFINE_HOMOGRAPHIES_SOLVER_LM
     assert p.inlierThreshold == 3.0
+    assert p.bundleObjective == cv.REFINE_HOMOGRAPHIES_TRANSFER_WEIGHTED
+    assert p.refinementStart == cv.REFINE_HOMOGRAPHIES_START_SUBSPACE
+    assert tuple(p.refinementCriteria) == (cv.TERM_CRITERIA_COUNT + cv.TERM_CRITERIA_EPS, 500, 1e-10)
+    assert is_empty(p.cameraMatrix1) and is_empty(p.cameraMatrix2)
+
+
+def test_refinement_params_round_trip():
+    p = cv.RefineHomographiesParams()
+    p.bundleObjective = cv.REFINE_HOMOGRAPHIES_TRANSFER
+    p.refinementStart = cv.REFINE_HOMOGRAPHIES_START_DLT
+    p.refinementCriteria = (cv.TERM_CRITERIA_COUNT, 7, 0.0)
+    K = np.array([[500.0, 0, 10], [0, 510, -4], [0, 0, 1]])
+    p.cameraMatrix1 = K
+    p.cameraMatrix2 = 2 * K
+    assert p.bundleObjective == cv.REFINE_HOMOGRAPHIES_TRANSFER
+    assert p.refinementStart == cv.REFINE_HOMOGRAPHIES_START_DLT
+    assert tuple(p.refinementCriteria) == (cv.TERM_CRITERIA_COUNT, 7, 0.0)
+    assert np.array_equal(p.cameraMatrix1, K) and np.array_equal(p.cameraMatrix2, 2 * K)
 
 
 def test_params_round_trip():
@@ -417,6 +444,57 @@ def test_solvers_and_weighting_run(scene):
         assert o_alt == pytest.approx(o_lm, rel=1e-2), weighted
 
 
+@pytest.mark.parametrize("method", [cv.REFINE_HOMOGRAPHIES_BUNDLE, cv.REFINE_HOMOGRAPHIES_ML])
+@pytest.mark.parametrize("start", [cv.REFINE_HOMOGRAPHIES_START_SUBSPACE,
+                                   cv.REFINE_HOMOGRAPHIES_START_DLT])
+def test_bundle_and_ml(scene, method, start):
+    src, dst, Htrue, csrc, cdst, _ = scene
+    p = cv.RefineHomographiesParams()
+    p.method = method
+    p.refinementStart = start
+    err, Hs, r = cv.refineHomographiesWithReport(src, dst, params=p)
+    check_homographies(Hs, len(src))
+    for k, H in enumerate(Hs):
+        assert transfer_rms(H, csrc[k], cdst[k]) < 1.0, (method, start, k)
+    assert 0 <= r.refinementCost <= r.refinementInitialCost
+    assert r.refinementIterations > 0
+    assert r.t.shape == (3, 1) and r.subspace.shape == (9, 4)
+    assert len(r.covariances) == len(src) and r.covariances[0].shape == (9, 9)
+    assert is_empty(r.rotation) and is_empty(r.translation)
+
+
+def test_calibrated_bundle_reports_the_motion(scene):
+    src, dst = scene[:2]
+    p = cv.RefineHomographiesParams()
+    p.method = cv.REFINE_HOMOGRAPHIES_BUNDLE
+    K = np.array([[800.0, 0.0, 320.0], [0.0, 800.0, 240.0], [0.0, 0.0, 1.0]])  # make_scene's
+    p.cameraMatrix1 = K
+    p.cameraMatrix2 = K
+    err, Hs, r = cv.refineHomographiesWithReport(src, dst, params=p)
+    R, t = r.rotation, r.translation
+    assert R.shape == (3, 3) and t.shape == (3, 1)
+    assert np.allclose(R.T @ R, np.eye(3), atol=1e-12) and abs(np.linalg.det(R) - 1) < 1e-12
+    assert abs(np.linalg.norm(t) - 1) < 1e-12
+    for H in Hs:  # K^-1 H K ~ R + t v^T: projecting out t leaves a multiple of R
+        G = np.linalg.inv(K) @ H @ K
+        P = np.eye(3) - t @ t.T
+        lam = np.sum((P @ G) * (P @ R)) / np.sum((P @ R) ** 2)
+        assert np.linalg.norm(P @ G - lam * P @ R) < 1e-9 * np.linalg.norm(P @ G)
+
+
+def test_refinement_from_initial_homographies(scene):
+    src, dst, Htrue = scene[:3]
+    p = cv.RefineHomographiesParams()
+    p.method = cv.REFINE_HOMOGRAPHIES_BUNDLE
+    p.refinementStart = cv.REFINE_HOMOGRAPHIES_START_INITIAL
+    masks = [np.ones((len(s), 1), np.uint8) for s in src]
+    _, Hs, r = cv.refineHomographiesWithReport(src, dst, params=p, masks=masks,
+                                               initialHomographies=Htrue)
+    check_homographies(Hs, len(src))
+    with pytest.raises(cv.error, match="initialHomographies"):
+        cv.refineHomographiesWithReport(src, dst, params=p)
+
+
 def test_masks_exclude_outliers(scene):
     src, dst = [p.copy() for p in scene[0]], [p.copy() for p in scene[1]]
     err_clean, H_clean = cv.refineHomographies(src, dst)
@@ -626,10 +704,17 @@ def _read_params(node):
         p.weighted = bool(int(node.getNode("weighted").real()))
     if not node.getNode("inlierThreshold").empty():
         p.inlierThreshold = node.getNode("inlierThreshold").real()
-    c = node.getNode("criteria")
-    if not c.empty():
-        p.criteria = (int(c.getNode("type").real()), int(c.getNode("maxCount").real()),
-                      c.getNode("epsilon").real())
+    for name in ("bundleObjective", "refinementStart"):
+        if not node.getNode(name).empty():
+            setattr(p, name, int(node.getNode(name).real()))
+    for name in ("criteria", "refinementCriteria"):
+        c = node.getNode(name)
+        if not c.empty():
+            setattr(p, name, (int(c.getNode("type").real()), int(c.getNode("maxCount").real()),
+                              c.getNode("epsilon").real()))
+    for name in ("cameraMatrix1", "cameraMatrix2"):
+        if not node.getNode(name).empty():
+            setattr(p, name, node.getNode(name).mat())
     return p
 
 
@@ -687,7 +772,16 @@ def test_matches_cxx_reference():
         for field in ("objective", "objectiveFromHomographies", "objectiveFromEpipole"):
             if not rep.getNode(field).empty():
                 assert_close(getattr(r, field), rep.getNode(field).real(), 1e-9, "%s: %s" % (name, field))
-        for field in ("iterations", "initialization", "status"):
+        for field in ("refinementInitialCost", "refinementCost"):
+            if not rep.getNode(field).empty():
+                assert_close(getattr(r, field), rep.getNode(field).real(), 1e-9, "%s: %s" % (name, field))
+        for field in ("rotation", "translation"):
+            exp = rep.getNode(field).mat() if not rep.getNode(field).empty() else None
+            if is_empty(exp):
+                assert is_empty(getattr(r, field)), "%s: %s" % (name, field)
+            else:
+                assert_close(getattr(r, field), exp, 1e-12, "%s: %s" % (name, field))
+        for field in ("iterations", "initialization", "status", "refinementIterations"):
             if not rep.getNode(field).empty():
                 assert getattr(r, field) == int(rep.getNode(field).real()), "%s: %s" % (name, field)
         if not rep.getNode("sigmas").empty():
