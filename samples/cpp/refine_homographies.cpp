@@ -38,7 +38,9 @@ const char* const kKeys =
     "least 3 labelled planes) }"
     "{out            | .    | folder for the pictures }"
     "{folds          | 5    | folds of the hold-out evaluation on the AdelaideRMF scene }"
-    "{seed           | 1    | seed of the shuffle that makes the folds }";
+    "{seed           | 1    | seed of the shuffle that makes the folds }"
+    "{method         | subspace | the joint estimator: subspace (the paper's), bundle (it, then "
+    "bundle adjustment (18)) or ml (then the maximum-likelihood Gold Standard) }";
 
 //! The points of several planes in two views: per plane Nx2 CV_64F, row j of src[i] matches
 //! row j of dst[i].
@@ -114,7 +116,7 @@ void printComparison(const Comparison& c, const std::string& countLabel)
 // Estimation
 
 //! The baseline: an independent normalized DLT per plane. The joint refinement is run with the
-//! default cv::RefineHomographiesParams().
+//! method chosen by --method, the other parameters at their defaults.
 cv::RefineHomographiesParams dltParams()
 {
     cv::RefineHomographiesParams params;
@@ -129,12 +131,12 @@ struct Fits
     cv::RefineHomographiesReport report;
 };
 
-Fits fitBoth(const Planes& p)
+Fits fitBoth(const Planes& p, const cv::RefineHomographiesParams& joint)
 {
     Fits f;
     cv::RefineHomographiesReport unused;
     cv::refineHomographies(p.src, p.dst, f.dlt, unused, dltParams());
-    cv::refineHomographies(p.src, p.dst, f.joint, f.report, cv::RefineHomographiesParams());
+    cv::refineHomographies(p.src, p.dst, f.joint, f.report, joint);
     return f;
 }
 
@@ -323,7 +325,8 @@ Planes subset(const Planes& p, const std::vector<std::vector<int>>& order, int f
     return s;
 }
 
-Comparison crossValidate(const Planes& p, int folds, uint64_t seed)
+Comparison crossValidate(const Planes& p, int folds, uint64_t seed,
+                         const cv::RefineHomographiesParams& joint)
 {
     cv::RNG rng(seed);
     std::vector<std::vector<int>> order(p.size());
@@ -340,7 +343,7 @@ Comparison crossValidate(const Planes& p, int folds, uint64_t seed)
         c.points.push_back(p.points(i));
     for (int f = 0; f < folds; f++)
     {
-        const Comparison cf = evaluate(fitBoth(subset(p, order, folds, f, false)),
+        const Comparison cf = evaluate(fitBoth(subset(p, order, folds, f, false), joint),
                                        subset(p, order, folds, f, true));
         for (size_t i = 0; i < p.size(); i++)
         {
@@ -541,7 +544,8 @@ void checkScene(const fs::path& data, const std::string& scene)
     throw std::runtime_error("unknown AdelaideRMF scene '" + scene + "'; the scenes are:" + known);
 }
 
-void runMerton(const fs::path& data, const fs::path& out)
+void runMerton(const fs::path& data, const fs::path& out,
+               const cv::RefineHomographiesParams& joint)
 {
     Views views;
     std::vector<Mat> trueH;
@@ -550,7 +554,7 @@ void runMerton(const fs::path& data, const fs::path& out)
               << " planes, error against the TRUE homography ==\n"
               << "RMS symmetric transfer error (px) of x' = H_true x, x the measured view-1 "
                  "corners (index (20) of Chen & Suter 2009)\n";
-    const Fits fit = fitBoth(p);
+    const Fits fit = fitBoth(p, joint);
     printComparison(compareToTruth(p, trueH, fit), "points");
     printReport(fit.report, p.size());
     const Planes none;
@@ -569,7 +573,7 @@ void checkFolds(const Planes& p, int folds)
 }
 
 void runAdelaide(const fs::path& data, const std::string& scene, const fs::path& out,
-                 int folds, uint64_t seed)
+                 const cv::RefineHomographiesParams& joint, int folds, uint64_t seed)
 {
     Views views;
     Planes outliers, rejected;
@@ -584,9 +588,9 @@ void runAdelaide(const fs::path& data, const std::string& scene, const fs::path&
     checkFolds(p, folds);
     std::cout << "mean over folds of the RMS symmetric transfer error (px) on the held-out "
                  "points; fit on the other folds of every plane at once\n";
-    printComparison(crossValidate(p, folds, seed), "inliers");
+    printComparison(crossValidate(p, folds, seed, joint), "inliers");
 
-    const Fits fit = fitBoth(p);
+    const Fits fit = fitBoth(p, joint);
     printReport(fit.report, p.size());
     writePicture(out / ("refine_" + scene + "_planes.png"),
                  drawPlanes(views.img2, p, rejected, outliers,
@@ -612,6 +616,7 @@ int main(int argc, char** argv)
     const fs::path out = parser.get<std::string>("out");
     const int folds = parser.get<int>("folds");
     const uint64_t seed = uint64_t(parser.get<int>("seed"));
+    const std::string method = parser.get<std::string>("method");
     if (!parser.check())
     {
         parser.printErrors();
@@ -621,6 +626,13 @@ int main(int argc, char** argv)
     {
         if (folds < 2)
             throw std::runtime_error("--folds must be at least 2");
+        cv::RefineHomographiesParams joint;
+        if (method == "bundle")
+            joint.method = cv::REFINE_HOMOGRAPHIES_BUNDLE;
+        else if (method == "ml")
+            joint.method = cv::REFINE_HOMOGRAPHIES_ML;
+        else if (method != "subspace")
+            throw std::runtime_error("--method must be subspace, bundle or ml, got " + method);
         const fs::path data = dataArg.empty() ? findDataFolder(argv[0]) : fs::path(dataArg);
         if (!isDataFolder(data))
             throw std::runtime_error(data.string() + " is not the samples/data folder (no "
@@ -632,8 +644,9 @@ int main(int argc, char** argv)
         std::cout << "data: " << data.string() << "\nAdelaideRMF scene: " << scene
                   << (sceneArg.empty() ? " (default: the first one alphabetically with at least "
                                          "3 labelled planes)\n" : "\n");
-        runMerton(data, out);
-        runAdelaide(data, scene, out, folds, seed);
+        std::cout << "joint estimator: " << method << "\n";
+        runMerton(data, out, joint);
+        runAdelaide(data, scene, out, joint, folds, seed);
     }
     catch (const std::exception& e)  // cv::Exception derives from std::exception
     {

@@ -134,11 +134,11 @@ ceres::CostFunction* latentMotionCost(const Motion& motion, const GoldStandardCo
 template <class Motion>
 ceres::CostFunction* correspondenceCost(const Motion& motion, RefinementCost cost,
                                         const Eigen::Vector2d& x, const Eigen::Vector2d& xp,
-                                        double s, double sp, double sigma)
+                                        double s, double sp, double sigma, double side)
 {
     if (cost == RefinementCost::GoldStandard)
         return latentMotionCost(motion, GoldStandardCost(x, xp, 1 / (s * sigma),
-                                                         1 / (sp * sigma)));
+                                                         1 / (sp * sigma), side));
     return motionCost(motion, SymmetricTransferCost(x, xp, 1 / (s * sigma), 1 / (sp * sigma)));
 }
 
@@ -330,6 +330,7 @@ RefinementResult refineMotion(const std::vector<PlanePoints>& planes, const Fram
     // at H^-1 x', whichever has the lower residual (a strongly perspective H, e.g. a small
     // noisy plane, can map x far from x', or x' far from x).
     std::vector<Eigen::Vector2d> y;
+    std::vector<double> ySide;
     if (latent)
         for (size_t k = 0; k < n; k++)
         {
@@ -342,21 +343,23 @@ RefinementResult refineMotion(const std::vector<PlanePoints>& planes, const Fram
             for (int j = 0; j < planes[k].size(); j++)
             {
                 const Eigen::Vector2d x = planes[k].src.col(j), xp = planes[k].dst.col(j);
-                const GoldStandardCost cost(x, xp, 1 / (s * sigma), 1 / (sp * sigma));
                 Eigen::Vector2d best = x;
                 double bestCost = std::numeric_limits<double>::infinity();
                 for (const Eigen::Vector2d& c : {x, Eigen::Vector2d(
                                                        (Hinv * xp.homogeneous()).hnormalized())})
                 {
+                    const double side = (H * c.homogeneous())[2] < 0 ? -1.0 : 1.0;
+                    const GoldStandardCost cost(x, xp, 1 / (s * sigma), 1 / (sp * sigma), side);
                     Eigen::Vector4d r;
-                    cost(Hr.data(), c.data(), r.data());
-                    if (r.allFinite() && r.squaredNorm() < bestCost)
+                    if (cost(Hr.data(), c.data(), r.data()) && r.allFinite() &&
+                        r.squaredNorm() < bestCost)
                     {
                         best = c;
                         bestCost = r.squaredNorm();
                     }
                 }
                 y.push_back(best);
+                ySide.push_back((H * best.homogeneous())[2] < 0 ? -1.0 : 1.0);
             }
         }
     double startCost = 0;
@@ -367,11 +370,12 @@ RefinementResult refineMotion(const std::vector<PlanePoints>& planes, const Fram
         for (int j = 0; j < planes[k].size(); j++, point++)
         {
             const Eigen::Vector2d x = planes[k].src.col(j), xp = planes[k].dst.col(j);
+            const double side = latent ? ySide[point] : 1.0;
             ceres::CostFunction* cost =
                 calibrated ? correspondenceCost(CalibratedMotion(*options.calibration),
-                                                options.cost, x, xp, s, sp, sigma)
+                                                options.cost, x, xp, s, sp, sigma, side)
                            : correspondenceCost(GeneralMotion(), options.cost, x, xp, s, sp,
-                                                sigma);
+                                                sigma, side);
             std::vector<double*> blocks = {motion, tParam, vParam[k].data()};
             if (latent)
                 blocks.push_back(y[point].data());
@@ -404,9 +408,12 @@ RefinementResult refineMotion(const std::vector<PlanePoints>& planes, const Fram
     // Schur complement: without latent points the v_i never share a residual and are
     // eliminated, leaving a reduced system of the motion only (with no free v_i, one plane and
     // a general A, there is nothing to eliminate); with latent points those are eliminated and
-    // the v_i stay in the reduced system with the motion.
+    // the v_i stay in the reduced system with the motion. That reduced system is solved by
+    // conjugate gradients (ITERATIVE_SCHUR): its dense Cholesky factorization fails now and then
+    // on strongly perspective noisy planes (LM recovers, but Ceres logs every failure).
     const bool schur = latent || calibrated || n > 1;
-    so.linear_solver_type = schur ? ceres::DENSE_SCHUR : ceres::DENSE_QR;
+    so.linear_solver_type = latent ? ceres::ITERATIVE_SCHUR
+                                   : (schur ? ceres::DENSE_SCHUR : ceres::DENSE_QR);
     if (schur)
     {
         auto* ordering = new ceres::ParameterBlockOrdering;

@@ -18,13 +18,18 @@ the residual is the distance of both measurements from their corrected positions
 minimized over y and H jointly. With Gaussian noise of standard deviation sigma in pixels and
 w = 1 / (s sigma), w' = 1 / (s' sigma) (s, s' the normalization scales of the points), the sum
 over all correspondences is the negative log-likelihood up to a constant: the maximum-likelihood
-objective. Points and y normalized, H row-major. */
+objective. Points and y normalized, H row-major.
+
+The third coordinate of H y must keep the sign `side` it has at the start: a corrected point
+never crosses the line that H maps to infinity (where the residual jumps and its Jacobian
+explodes); a step that would cross it cannot be evaluated and is rejected. */
 struct GoldStandardCost
 {
     enum { kResiduals = 4 };
 
-    GoldStandardCost(const Eigen::Vector2d& x, const Eigen::Vector2d& xp, double w, double wp)
-        : x_(x), xp_(xp), w_(w), wp_(wp)
+    GoldStandardCost(const Eigen::Vector2d& x, const Eigen::Vector2d& xp, double w, double wp,
+                     double side)
+        : x_(x), xp_(xp), w_(w), wp_(wp), side_(side)
     {
     }
 
@@ -34,6 +39,8 @@ struct GoldStandardCost
         const T fx = H[0] * y[0] + H[1] * y[1] + H[2];
         const T fy = H[3] * y[0] + H[4] * y[1] + H[5];
         const T fw = H[6] * y[0] + H[7] * y[1] + H[8];
+        if (!(fw * side_ > T(0)))
+            return false;
         r[0] = (T(x_.x()) - y[0]) * w_;
         r[1] = (T(x_.y()) - y[1]) * w_;
         r[2] = (T(xp_.x()) - fx / fw) * wp_;
@@ -43,7 +50,7 @@ struct GoldStandardCost
 
 private:
     Eigen::Vector2d x_, xp_;
-    double w_, wp_;
+    double w_, wp_, side_;
 };
 
 }}} // namespace cv::multihomography::detail
