@@ -59,6 +59,15 @@ const Variant kVariants[] = {
 const int kStarts[] = {REFINE_HOMOGRAPHIES_START_SUBSPACE, REFINE_HOMOGRAPHIES_START_DLT,
                        REFINE_HOMOGRAPHIES_START_INITIAL};
 
+RefineHomographiesParams paramsFor(const Variant& v, int start)
+{
+    RefineHomographiesParams p;
+    p.method = v.method;
+    p.bundleObjective = v.objective;
+    p.refinementStart = start;
+    return p;
+}
+
 TEST(MultiHomography_Refinement, noise_free_recovers_truth_from_every_start)
 {
     for (int seed = 0; seed < 5; seed++)
@@ -67,10 +76,7 @@ TEST(MultiHomography_Refinement, noise_free_recovers_truth_from_every_start)
         for (const Variant& v : kVariants)
             for (int start : kStarts)
             {
-                RefineHomographiesParams p;
-                p.method = v.method;
-                p.bundleObjective = v.objective;
-                p.refinementStart = start;
+                const RefineHomographiesParams p = paramsFor(v, start);
                 std::vector<Mat> H;
                 RefineHomographiesReport rep;
                 const double rms = run(sc, p, H, rep);
@@ -112,10 +118,7 @@ TEST(MultiHomography_Refinement, calibrated_noise_free_recovers_rotation_and_tra
         for (const Variant& v : kVariants)
             for (int start : kStarts)
             {
-                RefineHomographiesParams p;
-                p.method = v.method;
-                p.bundleObjective = v.objective;
-                p.refinementStart = start;
+                RefineHomographiesParams p = paramsFor(v, start);
                 p.cameraMatrix1 = K;
                 p.cameraMatrix2 = K;
                 std::vector<Mat> H;

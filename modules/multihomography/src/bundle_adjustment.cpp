@@ -405,17 +405,19 @@ RefinementResult refineMotion(const std::vector<PlanePoints>& planes, const Fram
     ceres::Solver::Options so;
     so.minimizer_type = ceres::TRUST_REGION;
     so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-    // Schur complement: without latent points the v_i never share a residual and are
-    // eliminated, leaving a reduced system of the motion only (with no free v_i, one plane and
-    // a general A, there is nothing to eliminate); with latent points those are eliminated and
-    // the v_i stay in the reduced system with the motion. That reduced system is solved by
-    // conjugate gradients (ITERATIVE_SCHUR): its dense Cholesky factorization fails now and then
-    // on strongly perspective noisy planes (LM recovers, but Ceres logs every failure).
-    const bool schur = latent || calibrated || n > 1;
-    so.linear_solver_type = latent ? ceres::ITERATIVE_SCHUR
-                                   : (schur ? ceres::DENSE_SCHUR : ceres::DENSE_QR);
-    if (schur)
+    // Linear solver. Small problems: dense QR of the Jacobian, which never fails on a
+    // rank-deficient system (a far-off start, e.g. the DLT of a small very noisy plane, gives
+    // such systems, where a Cholesky factorization fails and Ceres logs every failure). Large
+    // ones: the Schur complement. Without latent points the v_i never share a residual and are
+    // eliminated, leaving a reduced system of the motion only, factorized densely; with latent
+    // points those are eliminated and the v_i stay in the reduced system, solved by conjugate
+    // gradients (ITERATIVE_SCHUR; its dense factorization fails now and then there).
+    const double tangent = (calibrated ? 3 : 8) + 2 + 3.0 * (double)n + 2.0 * (double)y.size();
+    if ((double)problem.NumResiduals() * tangent <= 4e6)
+        so.linear_solver_type = ceres::DENSE_QR;
+    else
     {
+        so.linear_solver_type = latent ? ceres::ITERATIVE_SCHUR : ceres::DENSE_SCHUR;
         auto* ordering = new ceres::ParameterBlockOrdering;
         for (Eigen::Vector2d& p : y)
             ordering->AddElementToGroup(p.data(), 0);

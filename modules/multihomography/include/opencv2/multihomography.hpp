@@ -114,7 +114,8 @@ enum RefineHomographiesStatus
     REFINE_HOMOGRAPHIES_OK = 0,
     //! All planes are explained by one homography within the noise (pure rotation, or all
     //! points on one plane): \f$t\f$ is undefined. Every plane receives the joint homography
-    //! estimated from all points.
+    //! estimated from all points (BUNDLE and ML start their refinement from it instead, and
+    //! clear the flag).
     REFINE_HOMOGRAPHIES_SINGLE_HOMOGRAPHY = 1,
     //! The translation from the homographies was ill-conditioned (e.g. nearly parallel planes):
     //! the rank-3 structure of \f$M\f$ was not found and the epipole initialization was used.
@@ -129,7 +130,8 @@ enum RefineHomographiesStatus
     REFINE_HOMOGRAPHIES_PLANES_REWEIGHTED = 16,
     //! After the reweighting, some plane still fitted the subspace far worse than its noise
     //! allows (planeConsistency above the 0.999 quantile of chi^2_5), or its constrained
-    //! homography was singular: that plane received its own normalized DLT homography.
+    //! homography was singular: that plane received its own normalized DLT homography (not
+    //! raised by BUNDLE and ML, which refine every plane).
     REFINE_HOMOGRAPHIES_INCONSISTENT_PLANE = 32,
     //! The BUNDLE or ML refinement stopped at refinementCriteria.maxCount before meeting
     //! refinementCriteria.epsilon, or could not evaluate its start (a point mapped to infinity;
@@ -195,7 +197,8 @@ struct CV_EXPORTS_W_SIMPLE RefineHomographiesReport
     //! REFINE_HOMOGRAPHIES_SINGLE_HOMOGRAPHY.
     CV_PROP_RW Mat t;
     //! Orthonormal 9x4 CV_64F basis of the homography subspace \f$[u, U_t]\f$ in normalized
-    //! coordinates (rank-4 basis for RANK4; empty for DLT).
+    //! coordinates (rank-4 basis for RANK4; \f$[A, t \otimes I_3]\f$ of the refined motion for
+    //! BUNDLE and ML; empty for DLT).
     CV_PROP_RW Mat subspace;
     //! The 3x3 CV_64F normalizations (T of view 1, then T' of view 2) in which `subspace` lives:
     //! \f$\tilde{\mathcal{H}} = T' \mathcal{H} T^{-1}\f$.
@@ -216,7 +219,9 @@ struct CV_EXPORTS_W_SIMPLE RefineHomographiesReport
     //! degrees of freedom; planes with exactly 4 points get the pooled estimate of the others.
     CV_PROP_RW std::vector<double> sigmas;
     //! Per-plane 9x9 CV_64F first-order covariance of the returned homography (row-major
-    //! vectorization, scaled as returned, h33 = 1), given the estimated subspace.
+    //! vectorization, scaled as returned, h33 = 1), given the estimated subspace (for BUNDLE
+    //! and ML: the covariance of the plane's DLT constrained to the refined motion's subspace
+    //! \f$[A, t \otimes I_3]\f$, a first-order approximation of theirs).
     CV_PROP_RW std::vector<Mat> covariances;
     //! Per plane, how much the subspace costs it: the increase of its Sampson error from its
     //! own minimum (see `sigmas`) to the subspace-constrained homography, over
@@ -275,6 +280,23 @@ is singular, receives its own DLT homography (status REFINE_HOMOGRAPHIES_INCONSI
 Before all this, a likelihood-ratio test decides whether a single homography explains every
 plane (pure rotation, weak parallax); if so every plane receives it
 (REFINE_HOMOGRAPHIES_SINGLE_HOMOGRAPHY).
+
+The BUNDLE and ML methods continue from there (or from the DLT, or from the caller's
+homographies, see RefineHomographiesParams::refinementStart). The start \f$(A, t, v_i)\f$ is read
+off the solution of (8) (\f$A = unvec(u)\f$, \f$v_i / d_i\f$), one per initialization that ran;
+for the DLT and caller's starts it is step 1 of the Core algorithm for \f$t\f$ from their
+\f$M\f$ (or the epipole when n = 2). Ceres' Levenberg-Marquardt then minimizes (18) (or (17))
+over \f$A, t, v_i\f$ in the jointly normalized frame, the gauge fixed by \f$\|A\| = \|t\| = 1\f$
+(manifolds) and \f$v_1 = 0\f$, from every start; the lowest objective wins. ML then minimizes the
+reprojection error with latent corrected points from that solution. BUNDLE and ML refine every
+plane, also those that the SUBSPACE estimate left with their own DLT, and also when one
+homography explains all planes (the refinement then starts from it, \f$v_i = 0\f$, \f$t\f$ the
+epipole); RefineHomographiesReport::planeConsistency is then measured against the refined
+homographies. With camera matrices (RefineHomographiesParams::cameraMatrix1, cameraMatrix2) the
+motion is calibrated, \f$\mathcal{H}_i \sim K'(R + t v_i^T)K^{-1}\f$, \f$R\f$ a unit quaternion.
+The objective can have several minima (Sect. 5.1.3 of @cite ChenSuter2009): on the synthetic
+protocol at \f$\sigma = 1\f$, BUNDLE from SUBSPACE and BUNDLE from the ground truth end in the same
+minimum in about 92 % of the scenes.
 
 Two planes are supported through the epipole initialization alone; the DLT method works for any
 number of planes, RANK4 needs at least 5.
