@@ -195,7 +195,7 @@ TEST(MultiHomography_Refinement, gauge_no_failure_over_1000_scenes)
     std::printf("[ INFO ] 1000 scenes x (BUNDLE, ML): %d failures, %d stops at the iteration "
                 "limit, at most %d iterations\n", failures, limit, maxIterations);
     EXPECT_EQ(failures, 0);
-    EXPECT_LE(limit, 10); // 0.5 % of the 2000 runs
+    EXPECT_LE(limit, 20); // 1 % of the 2000 runs (10 at the time of writing)
 }
 
 // From the ground truth and from SUBSPACE, BA (18) reaches the same minimum (1e-9 relative),

@@ -405,15 +405,16 @@ RefinementResult refineMotion(const std::vector<PlanePoints>& planes, const Fram
     ceres::Solver::Options so;
     so.minimizer_type = ceres::TRUST_REGION;
     so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-    // Linear solver. Small problems: dense QR of the Jacobian, which never fails on a
-    // rank-deficient system (a far-off start, e.g. the DLT of a small very noisy plane, gives
-    // such systems, where a Cholesky factorization fails and Ceres logs every failure). Large
-    // ones: the Schur complement. Without latent points the v_i never share a residual and are
-    // eliminated, leaving a reduced system of the motion only, factorized densely; with latent
-    // points those are eliminated and the v_i stay in the reduced system, solved by conjugate
-    // gradients (ITERATIVE_SCHUR; its dense factorization fails now and then there).
-    const double tangent = (calibrated ? 3 : 8) + 2 + 3.0 * (double)n + 2.0 * (double)y.size();
-    if ((double)problem.NumResiduals() * tangent <= 4e6)
+    // Linear solver. With latent points, those are eliminated by the Schur complement and the
+    // v_i stay in the reduced system with the motion, solved by conjugate gradients
+    // (ITERATIVE_SCHUR: its dense Cholesky factorization fails now and then on strongly
+    // perspective noisy planes, and Ceres logs every failure). Without them, small problems
+    // take dense QR of the Jacobian, which never fails on a rank-deficient system (a far-off
+    // start, e.g. the DLT of a small very noisy plane, gives such systems); large ones the
+    // Schur complement of the v_i, which never share a residual, leaving a dense reduced system
+    // of the motion only.
+    const double tangent = (calibrated ? 3 : 8) + 2 + 3.0 * (double)n;
+    if (!latent && (double)problem.NumResiduals() * tangent <= 4e6)
         so.linear_solver_type = ceres::DENSE_QR;
     else
     {

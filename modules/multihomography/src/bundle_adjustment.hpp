@@ -76,9 +76,9 @@ ones). Gauge: with a general A, (A, t, v_i) and (a A, b t, (a/b) v_i) or
 (A + t w^T, t, v_i - w) give the same homographies; A and t are kept on unit spheres
 (ceres::SphereManifold) and v_0 = 0, which leaves the 3n + 7 essential unknowns. Calibrated, R is
 a unit quaternion (ceres::QuaternionManifold), t on the unit sphere, v_i free: 3n + 5 unknowns.
-Small problems are solved by dense QR; in large ones the per-plane blocks v_i (or, with latent
-points, those points) are eliminated by a Schur complement, so an iteration costs O(points)
-(plus O(n^3) with latent points). */
+The latent points, and in large problems without them the per-plane blocks v_i, are eliminated
+by a Schur complement, so an iteration costs O(points) (plus O(n^3) with latent points); small
+problems without latent points are solved by dense QR. */
 RefinementResult refineMotion(const std::vector<PlanePoints>& planes, const Frame& f,
                               const MotionModel& start, const RefinementOptions& options);
 
