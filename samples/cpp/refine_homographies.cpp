@@ -150,6 +150,10 @@ void printReport(const cv::RefineHomographiesReport& r, size_t planes)
               << cv::format(" (status %d; objective (8) = %.4g, about chi-square with 5n - 7 = "
                             "%d dof if the model holds; %d iterations; initialization %s)\n",
                             r.status, r.objective, 5 * int(planes) - 7, r.iterations, init);
+    if (r.refinementCost >= 0)
+        std::cout << cv::format("refinement (BUNDLE/ML): objective %.6g -> %.6g in %d "
+                                "iterations\n", r.refinementInitialCost, r.refinementCost,
+                                r.refinementIterations);
 }
 
 // ---------------------------------------------------------------------------------------------

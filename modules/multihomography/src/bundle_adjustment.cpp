@@ -413,8 +413,9 @@ RefinementResult refineMotion(const std::vector<PlanePoints>& planes, const Fram
     // start, e.g. the DLT of a small very noisy plane, gives such systems); large ones the
     // Schur complement of the v_i, which never share a residual, leaving a dense reduced system
     // of the motion only.
+    // "Small": QR costs about residuals x tangent^2 flops per iteration; up to 1e7 (a few ms).
     const double tangent = (calibrated ? 3 : 8) + 2 + 3.0 * (double)n;
-    if (!latent && (double)problem.NumResiduals() * tangent <= 4e6)
+    if (!latent && (double)problem.NumResiduals() * tangent * tangent <= 1e7)
         so.linear_solver_type = ceres::DENSE_QR;
     else
     {
