@@ -65,6 +65,20 @@ static void writeCase(FileStorage& fs, const char* name, const std::vector<Mat>&
     fs << "}";
 }
 
+//! Per-plane masks with every `step`-th point (0, step, 2 step, ...) left out; none when step = 0.
+static std::vector<Mat> masksDropping(const std::vector<Mat>& sets, int step)
+{
+    std::vector<Mat> masks;
+    for (const Mat& s : sets)
+    {
+        Mat m(s.rows, 1, CV_8U, Scalar(1));
+        for (int j = 0; step > 0 && j < s.rows; j += step)
+            m.at<uchar>(j) = 0;
+        masks.push_back(m);
+    }
+    return masks;
+}
+
 int main(int argc, char** argv)
 {
     if (argc != 2)
@@ -100,16 +114,8 @@ int main(int argc, char** argv)
     p.method = REFINE_HOMOGRAPHIES_RANK4;
     writeCase(fs, "rank4_five_planes", sc5.srcPoints, sc5.dstPoints, p, true);
     // Masks: every third point of each plane left out.
-    std::vector<Mat> masks;
-    for (const Mat& s : sc.srcPoints)
-    {
-        Mat m(s.rows, 1, CV_8U, Scalar(1));
-        for (int j = 0; j < s.rows; j += 3)
-            m.at<uchar>(j) = 0;
-        masks.push_back(m);
-    }
     writeCase(fs, "subspace_masks", sc.srcPoints, sc.dstPoints, RefineHomographiesParams(), true,
-              masks);
+              masksDropping(sc.srcPoints, 3));
     p = RefineHomographiesParams();
     p.method = REFINE_HOMOGRAPHIES_BUNDLE;
     writeCase(fs, "bundle_default", sc.srcPoints, sc.dstPoints, p, true);
@@ -120,10 +126,8 @@ int main(int argc, char** argv)
     p.method = REFINE_HOMOGRAPHIES_ML;
     writeCase(fs, "ml", sc.srcPoints, sc.dstPoints, p, true);
     p.refinementStart = REFINE_HOMOGRAPHIES_START_INITIAL;
-    std::vector<Mat> all;
-    for (const Mat& s : sc.srcPoints)
-        all.push_back(Mat(s.rows, 1, CV_8U, Scalar(1)));
-    writeCase(fs, "ml_from_truth", sc.srcPoints, sc.dstPoints, p, true, all, sc.homographies);
+    writeCase(fs, "ml_from_truth", sc.srcPoints, sc.dstPoints, p, true,
+              masksDropping(sc.srcPoints, 0), sc.homographies);
     p = RefineHomographiesParams();
     p.method = REFINE_HOMOGRAPHIES_BUNDLE;
     p.cameraMatrix1 = (Mat_<double>(3, 3) << 500, 0, 0, 0, 500, 0, 0, 0, 1);

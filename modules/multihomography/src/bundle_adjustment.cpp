@@ -473,8 +473,7 @@ RefinementResult refineMotion(const std::vector<PlanePoints>& planes, const Fram
     return result;
 }
 
-std::vector<Eigen::Matrix3d> rotationsFromMotion(const Eigen::Matrix3d& A,
-                                                 const Eigen::Vector3d& t)
+Eigen::Matrix3d rotationFromMotion(const Eigen::Matrix3d& A, const Eigen::Vector3d& t)
 {
     const Eigen::Vector3d u = t.normalized();
     const Eigen::Vector3d a = A.transpose() * u;
@@ -483,24 +482,15 @@ std::vector<Eigen::Matrix3d> rotationsFromMotion(const Eigen::Matrix3d& A,
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(B);
     const double mu = std::sqrt(std::max(0.0, 0.5 * (eig.eigenvalues()[1] +
                                                      eig.eigenvalues()[2])));
-    std::vector<Eigen::Matrix3d> out;
-    for (int sign = 1; sign >= -1; sign -= 2)
-    {
-        const Eigen::Vector3d c = a + sign * mu * eig.eigenvectors().col(0);
-        const Eigen::Matrix3d M = A - u * c.transpose();
-        // Nearest rotation to M / mu with det +1 (M's determinant sign chooses the sign of mu).
-        Eigen::JacobiSVD<Eigen::Matrix3d> svd(M.determinant() < 0 ? Eigen::Matrix3d(-M) : M,
-                                              Eigen::ComputeFullU | Eigen::ComputeFullV);
-        Eigen::Matrix3d R = svd.matrixU() * svd.matrixV().transpose();
-        if (R.determinant() < 0)
-        {
-            Eigen::Matrix3d U = svd.matrixU();
-            U.col(2) = -U.col(2);
-            R = U * svd.matrixV().transpose();
-        }
-        out.push_back(R);
-    }
-    return out;
+    const Eigen::Vector3d c = a + mu * eig.eigenvectors().col(0);
+    const Eigen::Matrix3d M = A - u * c.transpose();
+    // The rotation nearest to M / mu, the sign of mu making its determinant 1.
+    Eigen::JacobiSVD<Eigen::Matrix3d> svd(M.determinant() < 0 ? Eigen::Matrix3d(-M) : M,
+                                          Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Eigen::Matrix3d U = svd.matrixU();
+    if ((U * svd.matrixV().transpose()).determinant() < 0)
+        U.col(2) = -U.col(2);
+    return U * svd.matrixV().transpose();
 }
 
 Eigen::Vector3d planeVectorFor(const Eigen::Matrix3d& G, const Eigen::Matrix3d& R,

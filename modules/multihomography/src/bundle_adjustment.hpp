@@ -82,12 +82,12 @@ problems without latent points are solved by dense QR. */
 RefinementResult refineMotion(const std::vector<PlanePoints>& planes, const Frame& f,
                               const MotionModel& start, const RefinementOptions& options);
 
-/** The rotation(s) of a calibrated motion from a general A ~ mu R + t c^T (t unit): with
+/** The rotation of a calibrated motion from a general A ~ mu R + t c^T (t unit): with
 a = A^T t and B = A^T (I - t t^T) A = mu^2 (I - e e^T) for exact data (e a unit vector),
-c = a + w with w = +-mu e; each sign gives one R = (A - t c^T) / mu, its sign making det R = 1,
-projected onto the rotations (SVD). Both induce the same homographies (the twisted pair). */
-std::vector<Eigen::Matrix3d> rotationsFromMotion(const Eigen::Matrix3d& A,
-                                                 const Eigen::Vector3d& t);
+c = a + w with w = +-mu e. The sign + is taken (the other gives the twisted pair, which induces the
+same homographies, see frontFacingMotion): R = (A - t c^T) / mu, the sign of mu making det R = 1,
+projected onto the rotations (SVD). */
+Eigen::Matrix3d rotationFromMotion(const Eigen::Matrix3d& A, const Eigen::Vector3d& t);
 
 /** The v_i of a calibrated homography G_i ~ R + t v_i^T (least squares over the scale of G_i
 and v_i, R and t given). */

@@ -515,7 +515,7 @@ MotionModel motionFromCore(const CoreModel& c)
 
 // The calibrated motion (R, |t| = 1, v_i) closest to a general one in the frame of the points:
 // in camera coordinates A_c = post^-1 A pre^-1, t_c = post^-1 t, v_c = pre^-T v; R from
-// rotationsFromMotion (either of the twisted pair, which induce the same homographies), then
+// rotationFromMotion (one of the twisted pair, which induce the same homographies), then
 // each v_i for that R.
 MotionModel calibratedFromGeneral(const MotionModel& m, const Calibration& c)
 {
@@ -523,7 +523,7 @@ MotionModel calibratedFromGeneral(const MotionModel& m, const Calibration& c)
     const Eigen::Matrix3d Ac = postInv * m.A * preInv;
     const Eigen::Vector3d tc = (postInv * m.t).normalized();
     MotionModel out;
-    out.A = rotationsFromMotion(Ac, tc)[0];
+    out.A = rotationFromMotion(Ac, tc);
     out.t = tc;
     for (const Eigen::Vector3d& v : m.v)
     {
