@@ -9,86 +9,134 @@
 #include <Eigen/QR>
 #include <Eigen/SVD>
 
+#include <limits>
+
 namespace cv { namespace multihomography { namespace detail {
 
 namespace {
 
-struct NullSpaceProblem
+// f(N) = r^T S^-1 r with r = vec((Y N)^T) and S = G_N C G_N^T (blocks S_ab = N^T C_ab N). It
+// depends on span(N) only (N -> N Q changes r to (I kron Q^T) r and S to
+// (I kron Q^T) S (I kron Q)), so N need not be orthonormal.
+struct NullSpaceCost
 {
     const Eigen::MatrixXd& Y;
-    Eigen::MatrixXd C;  // regularized
-    Eigen::MatrixXd N0, N0perp;
+    const Eigen::MatrixXd& C;  // regularized
 
-    Eigen::MatrixXd basis(const Eigen::VectorXd& delta) const
+    struct Value
     {
-        const Eigen::Index k = N0.cols(), q = N0perp.cols();
-        const Eigen::MatrixXd D = Eigen::Map<const Eigen::MatrixXd>(delta.data(), q, k);
-        Eigen::HouseholderQR<Eigen::MatrixXd> qr(N0 + N0perp * D);
-        return qr.householderQ() * Eigen::MatrixXd::Identity(N0.rows(), k);
-    }
+        double f;
+        Eigen::VectorXd r;
+        Eigen::LLT<Eigen::MatrixXd> S;
+    };
 
-    // Whitened residual L^-1 r with L L^T = G_N C G_N^T, so that |e|^2 is the cost.
-    Eigen::VectorXd residual(const Eigen::MatrixXd& N) const
+    Value operator()(const Eigen::MatrixXd& N) const
     {
         const Eigen::Index m = Y.rows(), c = Y.cols(), k = N.cols();
         const Eigen::MatrixXd YN = Y * N;
-        Eigen::VectorXd r(m * k);
+        Value v;
+        v.r.resize(m * k);
         for (Eigen::Index i = 0; i < m; i++)
-            r.segment(i * k, k) = YN.row(i).transpose();
+            v.r.segment(i * k, k) = YN.row(i).transpose();
         Eigen::MatrixXd S(m * k, m * k);
         for (Eigen::Index a = 0; a < m; a++)
+        {
+            const Eigen::MatrixXd CN = C.block(a * c, 0, c, (a + 1) * c).transpose() * N;
             for (Eigen::Index b = 0; b <= a; b++)
             {
-                const Eigen::MatrixXd blk = N.transpose() * C.block(a * c, b * c, c, c) * N;
+                const Eigen::MatrixXd blk = CN.middleRows(b * c, c).transpose() * N;
                 S.block(a * k, b * k, k, k) = blk;
                 S.block(b * k, a * k, k, k) = blk.transpose();
             }
-        return S.llt().matrixL().solve(r);
+        }
+        v.S.compute(S);
+        v.f = v.S.info() == Eigen::Success ? v.r.dot(v.S.solve(v.r))
+                                           : std::numeric_limits<double>::infinity();
+        return v;
+    }
+
+    // The gradient of f with respect to N at the value v of N: with z = S^-1 r (blocks z_a, the
+    // rows of Z) and w = C G_N^T z (blocks w_a),
+    //   df = 2 z^T dr - z^T dS z = 2 <dN, Y^T Z> - 2 <dN, sum_a w_a z_a^T>.
+    Eigen::MatrixXd gradient(const Eigen::MatrixXd& N, const Value& v) const
+    {
+        const Eigen::Index m = Y.rows(), c = Y.cols(), k = N.cols();
+        const Eigen::VectorXd z = v.S.solve(v.r);
+        const Eigen::MatrixXd Z = Eigen::Map<const Eigen::MatrixXd>(z.data(), k, m).transpose();
+        Eigen::VectorXd Gz(m * c);
+        for (Eigen::Index a = 0; a < m; a++)
+            Gz.segment(a * c, c) = N * Z.row(a).transpose();
+        const Eigen::VectorXd w = C * Gz;
+        Eigen::MatrixXd g = 2 * Y.transpose() * Z;
+        for (Eigen::Index a = 0; a < m; a++)
+            g.noalias() -= 2 * w.segment(a * c, c) * Z.row(a);
+        return g;
     }
 };
+
+// An orthonormal basis of the complement of span(N) (N orthonormal).
+Eigen::MatrixXd complementOf(const Eigen::MatrixXd& N)
+{
+    Eigen::HouseholderQR<Eigen::MatrixXd> qr(N);
+    const Eigen::MatrixXd Q = qr.householderQ() * Eigen::MatrixXd::Identity(N.rows(), N.rows());
+    return Q.rightCols(N.rows() - N.cols());
+}
+
+Eigen::MatrixXd orthonormalized(const Eigen::MatrixXd& N)
+{
+    Eigen::HouseholderQR<Eigen::MatrixXd> qr(N);
+    return qr.householderQ() * Eigen::MatrixXd::Identity(N.rows(), N.cols());
+}
 
 } // namespace
 
 WeightedNullSpace weightedNullSpace(const Eigen::MatrixXd& Y, const Eigen::MatrixXd& C, int k,
                                     int maxIterations)
 {
-    const Eigen::Index m = Y.rows(), c = Y.cols();
+    const Eigen::Index m = Y.rows(), c = Y.cols(), q = c - k;
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(Y, Eigen::ComputeFullV);
-    NullSpaceProblem pb{Y, C, svd.matrixV().rightCols(k), svd.matrixV().leftCols(c - k)};
-    pb.C.diagonal().array() += 1e-6 * std::max(C.trace(), 1e-300) / double(m * c);
+    Eigen::MatrixXd Creg = C;
+    Creg.diagonal().array() += 1e-6 * std::max(C.trace(), 1e-300) / double(m * c);
+    const NullSpaceCost cost{Y, Creg};
 
-    const Eigen::Index np = (c - k) * k;
-    Eigen::VectorXd delta = Eigen::VectorXd::Zero(np);
-    Eigen::VectorXd e = pb.residual(pb.N0);
+    // Levenberg-Marquardt on the Grassmannian, re-centred after every accepted step: N moves as
+    // N + N_perp Delta (Delta q x k). The step uses the exact gradient and the Gauss-Newton
+    // approximation J^T S^-1 J of the Hessian, J = dr/dDelta (it leaves out the change of S), so
+    // that its fixed points are the stationary points of f.
+    Eigen::MatrixXd N = svd.matrixV().rightCols(k);
+    NullSpaceCost::Value v = cost(N);
     WeightedNullSpace out;
-    out.svdCost = out.cost = e.squaredNorm();
+    out.svdCost = out.cost = v.f;
     out.iterations = 0;
     double lambda = 1e-3;
-    Eigen::MatrixXd J(e.size(), np);
-    for (int it = 0; it < maxIterations; it++)
+    for (int it = 0; it < maxIterations && std::isfinite(out.cost); it++)
     {
-        for (Eigen::Index p = 0; p < np; p++)
-        {
-            Eigen::VectorXd d = delta;
-            const double step = 1e-7 * std::max(1.0, std::abs(delta[p]));
-            d[p] += step;
-            J.col(p) = (pb.residual(pb.basis(d)) - e) / step;
-        }
-        const Eigen::MatrixXd JtJ = J.transpose() * J;
-        const Eigen::VectorXd g = J.transpose() * e;
+        const Eigen::MatrixXd Nperp = complementOf(N);
+        const Eigen::MatrixXd g = Nperp.transpose() * cost.gradient(N, v);  // q x k
+        // r_a = (Y_a N)^T, so d r_(a, j) / d Delta_(i, j) = (N_perp^T Y_a^T)_i.
+        const Eigen::MatrixXd P = Y * Nperp;  // m x q
+        Eigen::MatrixXd J = Eigen::MatrixXd::Zero(m * k, q * k);
+        for (Eigen::Index a = 0; a < m; a++)
+            for (Eigen::Index j = 0; j < k; j++)
+                J.block(a * k + j, j * q, 1, q) = P.row(a);
+        const Eigen::MatrixXd W = v.S.matrixL().solve(J);
+        const Eigen::MatrixXd H = 2 * W.transpose() * W;
+        const Eigen::VectorXd gv = Eigen::Map<const Eigen::VectorXd>(g.data(), q * k);
         bool improved = false;
         while (!improved && lambda < 1e10)
         {
-            Eigen::MatrixXd A = JtJ;
-            A.diagonal() += lambda * (JtJ.diagonal().array() + 1e-12).matrix();
-            const Eigen::VectorXd candidate = delta - A.ldlt().solve(g);
-            const Eigen::VectorXd ec = pb.residual(pb.basis(candidate));
-            if (ec.squaredNorm() < out.cost)
+            Eigen::MatrixXd A = H;
+            A.diagonal() += lambda * (H.diagonal().array() + 1e-12).matrix();
+            const Eigen::VectorXd step = -A.ldlt().solve(gv);
+            const Eigen::MatrixXd candidate =
+                orthonormalized(N + Nperp * Eigen::Map<const Eigen::MatrixXd>(step.data(), q, k));
+            NullSpaceCost::Value vc = cost(candidate);
+            if (vc.f < out.cost)
             {
-                const double change = out.cost - ec.squaredNorm();
-                delta = candidate;
-                e = ec;
-                out.cost = e.squaredNorm();
+                const double change = out.cost - vc.f;
+                N = candidate;
+                v = std::move(vc);
+                out.cost = v.f;
                 lambda = std::max(lambda * 0.1, 1e-12);
                 improved = true;
                 if (change < 1e-10 * out.cost)
@@ -101,7 +149,7 @@ WeightedNullSpace weightedNullSpace(const Eigen::MatrixXd& Y, const Eigen::Matri
         if (!improved)
             break;
     }
-    out.N = pb.basis(delta);
+    out.N = N;
     return out;
 }
 

@@ -23,7 +23,8 @@ y = vec(Y^T) of covariance C and \f$G_N = I_m \otimes N^T\f$ (so that X N = 0 is
 \f[ \min_{X:\, X N = 0} (y - x)^T C^{-1} (y - x) = r^T (G_N C G_N^T)^{-1} r,
     \qquad r = vec((Y N)^T), \f]
 a function of N alone, minimized by Levenberg-Marquardt over N = orth(N_0 + N_0^\perp \Delta)
-(k (c - k) parameters, numerical Jacobian), starting from the SVD null space. A singular C is
+(k (c - k) parameters, re-centred after every step; analytic gradient, Gauss-Newton Hessian
+without the change of the weights), starting from the SVD null space. A singular C is
 regularized as \f$C + 10^{-6}\, tr(C)/(mc)\, I\f$: directions in which y carries no noise stay
 pinned to their measured values instead of becoming free. */
 WeightedNullSpace weightedNullSpace(const Eigen::MatrixXd& Y, const Eigen::MatrixXd& C, int k,
