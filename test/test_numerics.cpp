@@ -224,6 +224,38 @@ TEST(MultiHomography_Numerics, m_covariance_matches_finite_difference_jacobian)
     EXPECT_LT((CM - ref).norm(), 1e-6 * ref.norm());
 }
 
+TEST(MultiHomography_Numerics, null_space_gradient_matches_finite_differences)
+{
+    std::mt19937 rng(11);
+    std::normal_distribution<double> g;
+    Eigen::MatrixXd Y(9, 6), X(54, 54), N(6, 3);
+    for (int k = 0; k < Y.size(); k++)
+        Y.data()[k] = g(rng);
+    for (int k = 0; k < X.size(); k++)
+        X.data()[k] = g(rng);
+    for (int k = 0; k < N.size(); k++)
+        N.data()[k] = g(rng);
+    const Eigen::MatrixXd C = X * X.transpose() + Eigen::MatrixXd::Identity(54, 54);
+    Eigen::MatrixXd grad;
+    nullSpaceObjective(Y, C, N, &grad);
+    Eigen::MatrixXd fd(6, 3);
+    const double h = 1e-6;
+    for (int k = 0; k < N.size(); k++)
+    {
+        Eigen::MatrixXd Np = N, Nm = N;
+        Np.data()[k] += h;
+        Nm.data()[k] -= h;
+        fd.data()[k] = (nullSpaceObjective(Y, C, Np) - nullSpaceObjective(Y, C, Nm)) / (2 * h);
+    }
+    EXPECT_LT((grad - fd).norm(), 1e-6 * fd.norm()) << grad << "\n" << fd;
+    // The objective depends on span(N) only.
+    Eigen::Matrix3d Q = 3 * Eigen::Matrix3d::Identity();
+    for (int k = 0; k < 9; k++)
+        Q.data()[k] += g(rng);
+    EXPECT_NEAR(nullSpaceObjective(Y, C, N * Q), nullSpaceObjective(Y, C, N),
+                1e-9 * nullSpaceObjective(Y, C, N));
+}
+
 TEST(MultiHomography_Numerics, weighted_null_space)
 {
     std::mt19937 rng(5);

@@ -90,6 +90,16 @@ Eigen::MatrixXd orthonormalized(const Eigen::MatrixXd& N)
 
 } // namespace
 
+double nullSpaceObjective(const Eigen::MatrixXd& Y, const Eigen::MatrixXd& C,
+                          const Eigen::MatrixXd& N, Eigen::MatrixXd* gradient)
+{
+    const NullSpaceCost cost{Y, C};
+    const NullSpaceCost::Value v = cost(N);
+    if (gradient)
+        *gradient = cost.gradient(N, v);
+    return v.f;
+}
+
 WeightedNullSpace weightedNullSpace(const Eigen::MatrixXd& Y, const Eigen::MatrixXd& C, int k,
                                     int maxIterations)
 {

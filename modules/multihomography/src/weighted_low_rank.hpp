@@ -30,6 +30,12 @@ pinned to their measured values instead of becoming free. */
 WeightedNullSpace weightedNullSpace(const Eigen::MatrixXd& Y, const Eigen::MatrixXd& C, int k,
                                     int maxIterations = 50);
 
+//! The objective f(N) = r^T (G_N C G_N^T)^-1 r of weightedNullSpace for any full-rank c x k N
+//! (C as given, no regularization) and, when `gradient` is not null, its gradient with respect
+//! to N (c x k), as the solver computes it: exposed to check it against finite differences.
+double nullSpaceObjective(const Eigen::MatrixXd& Y, const Eigen::MatrixXd& C,
+                          const Eigen::MatrixXd& N, Eigen::MatrixXd* gradient = nullptr);
+
 }}} // namespace cv::multihomography::detail
 
 #endif
