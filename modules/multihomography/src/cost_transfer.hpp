@@ -11,7 +11,8 @@ namespace cv { namespace multihomography { namespace detail {
 
 /** The symmetric transfer error of one correspondence x -> x', the term of (17)/(18):
 
-  r = ( w' (x' - pi(H x)),  w (x - pi(H^-1 x')) ),   r^T r = d(x', H x)^2 w'^2 + d(x, H^-1 x')^2 w^2,
+  r = ( w' (x' - pi(H x)),  w (x - pi(H^-1 x')) ),
+  r^T r = d(x', H x)^2 w'^2 + d(x, H^-1 x')^2 w^2,
 
 with pi the dehomogenization. The points are in normalized coordinates; the caller chooses
 w' = 1 / (s' sigma) and w = 1 / (s sigma) (s, s' the normalization scales of the two views), so

@@ -59,7 +59,8 @@ enum RefineHomographiesMethod
     //! reprojection error \f$\sum_i \sum_j (d(x_j, y_j)^2 + d(x'_j, \mathcal{H}_i y_j)^2) /
     //! \hat\sigma_i^2\f$ over \f$A, t, v_i\f$ and one corrected point \f$y_j\f$ per correspondence
     //! @cite HartleyZisserman2003 (Sect. 4.5), so that every plane's corrected points obey one
-    //! shared motion (3n + 7 motion unknowns; \f$\hat\sigma_i\f$ = RefineHomographiesReport::sigmas).
+    //! shared motion (3n + 7 motion unknowns; \f$\hat\sigma_i\f$ is
+    //! RefineHomographiesReport::sigmas).
     //! Started from the BUNDLE (18) solution.
     REFINE_HOMOGRAPHIES_ML = 4
 };
