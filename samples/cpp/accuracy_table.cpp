@@ -10,6 +10,8 @@
 // in the layout of the paper's Figs. 2 and 3 (one panel per sigma, r on the abscissa).
 //   accuracy_table [--scenes=100] [--sigmas=1,2.5] [--ratios=1,5] [--planes=3]
 //                  [--csv=errors.csv] [--plot=prefix] [--progress]
+// --plot writes <prefix>_planes12.png, <prefix>_plane3.png (means, as the paper) and the same
+// with _median.
 // The paper's full grid: --sigmas=0.5,1,1.5,2,2.5 --ratios=1,2,3,4,5.
 
 #include <opencv2/core/utility.hpp>
@@ -96,17 +98,17 @@ std::vector<Mat> estimate(const Variant& v, const multihomography::SyntheticScen
     return H;
 }
 
-// The mean errors of every variant over r, one panel per sigma, for the noisy plane (plane 3)
-// or the others (the layout of the paper's Figs. 2 and 3). Curves are clipped at twice the
-// largest median in the panel: the plain DLT of a small plane under strong noise fails by
-// hundreds of pixels now and then, and its mean would flatten every other curve.
+// The errors (means or medians) of every variant over r, one panel per sigma, for the noisy
+// plane (plane 3) or the others (the layout of the paper's Figs. 2 and 3). Curves are clipped at
+// twice the largest median in the panel: the plain DLT of a small plane under strong noise fails
+// by hundreds of pixels now and then, and its mean would flatten every other curve.
 typedef std::map<std::pair<double, double>, std::vector<std::vector<double> > > Means;
 
 void drawFigure(const std::string& file, const std::string& title,
                 const std::vector<double>& sigmas, const std::vector<double>& ratios,
                 const Means& means, const Means& medians)
 {
-    const int pw = 420, ph = 320, m = 48, legend = 190;
+    const int pw = 420, ph = 320, m = 48, legend = 240;
     Mat img(ph + 40, pw * (int)sigmas.size() + legend, CV_8UC3, Scalar::all(255));
     putText(img, title, Point(10, 24), FONT_HERSHEY_SIMPLEX, 0.6, Scalar::all(0), 1, LINE_AA);
     const Scalar colours[] = {{0, 0, 0}, {0, 0, 220}, {200, 120, 0}, {200, 120, 0},
@@ -158,10 +160,10 @@ void drawFigure(const std::string& file, const std::string& title,
         putText(img, kVariants[v].name, p + Point(30, 4), FONT_HERSHEY_SIMPLEX, 0.4,
                 Scalar::all(0), 1, LINE_AA);
     }
-    putText(img, "mean error index (20), clipped",
+    putText(img, "clipped at 2 x the largest median",
             Point(pw * (int)sigmas.size() + 10, 60 + 22 * nv), FONT_HERSHEY_SIMPLEX, 0.35,
             Scalar::all(0), 1, LINE_AA);
-    imwrite(file, img);
+    imwrite(file, img, {IMWRITE_PNG_COMPRESSION, 9});
     std::printf("-> %s\n", file.c_str());
 }
 
@@ -174,7 +176,7 @@ int main(int argc, char** argv)
                              "{ratios|1,5|noise ratios r of the third plane}"
                              "{planes|3|planes per scene (the third is the noisy one)}"
                              "{csv||write every error to this CSV file}"
-                             "{plot||draw <plot>_planes12.png and <plot>_plane3.png}"
+                             "{plot||draw <plot>_planes12[_median].png, <plot>_plane3[...].png}"
                              "{progress||print the progress to stderr}{help h||}");
     if (parser.has("help"))
     {
@@ -268,19 +270,23 @@ int main(int argc, char** argv)
         std::fprintf(stderr, "\n");
     if (!plotPrefix.empty())
     {
-        // Panels read the noisy plane's curves from index 1, the others' from index 0.
+        // Panels read the noisy plane's curves from index 1, the others' from index 0; the
+        // paper plots means, the medians show the typical scene.
         for (int which = 0; which < 2; which++)
-        {
-            Means m, md;
-            for (const auto& kv : means)
-                m[kv.first] = {kv.second[which]};
-            for (const auto& kv : medians)
-                md[kv.first] = {kv.second[which]};
-            drawFigure(plotPrefix + (which ? "_plane3.png" : "_planes12.png"),
-                       cv::format("%d planes, %s: mean error index (20) against r",
-                                  planes, which ? "the noisy plane 3" : "the other planes"),
-                       sigmas, ratios, m, md);
-        }
+            for (int useMedian = 0; useMedian < 2; useMedian++)
+            {
+                Means m, md;
+                for (const auto& kv : useMedian ? medians : means)
+                    m[kv.first] = {kv.second[which]};
+                for (const auto& kv : medians)
+                    md[kv.first] = {kv.second[which]};
+                drawFigure(plotPrefix + (which ? "_plane3" : "_planes12") +
+                               (useMedian ? "_median.png" : ".png"),
+                           cv::format("%d planes, %s: %s error index (20) against r", planes,
+                                      which ? "the noisy plane 3" : "the other planes",
+                                      useMedian ? "median" : "mean"),
+                           sigmas, ratios, m, md);
+            }
     }
     return 0;
 }
