@@ -589,19 +589,17 @@ std::vector<MotionModel> refinementStarts(const std::vector<PlanePoints>& pixelP
     eigen2cv(js.f.T, report.normalization[0]);
     eigen2cv(js.f.Tp, report.normalization[1]);
     js.planes = normalizePlanes(pixelPlanes, js.f.T, js.f.Tp);
+    // The DLT estimates (in pixels, with their covariances), or the caller's homographies with
+    // the DLT's covariances (which only rank the planes for M), in the joint frame.
     out = estimateDltMethod(dlts, report);
     std::vector<Vector9d> h(n);
     std::vector<Matrix9d> cov(n);
     for (int i = 0; i < n; i++)
     {
-        const Vector9d hi = params.refinementStart == REFINE_HOMOGRAPHIES_START_DLT
-                                ? dlts[i].dlt.h
-                                : frameChange(Frame::pixels(), dlts[i].frame) *
-                                      vecRowMajor(initialHomographies[i]);
-        const HomographyEstimate e =
-            inFrame({hi.normalized(), dltEstimate(dlts[i].points, dlts[i].dlt, dlts[i].frame,
-                                                  report.sigmas[i]).covariance},
-                    dlts[i].frame, js.f);
+        HomographyEstimate e = out[i];
+        if (params.refinementStart == REFINE_HOMOGRAPHIES_START_INITIAL)
+            e.h = vecRowMajor(initialHomographies[i]).normalized();
+        e = inFrame(e, Frame::pixels(), js.f);
         h[i] = e.h;
         cov[i] = e.covariance;
     }
