@@ -112,7 +112,8 @@ bool sameResult(const Result& a, const Result& b)
            bitIdentical(x.covariances, y.covariances) && x.objective == y.objective &&
            x.iterations == y.iterations && x.initialization == y.initialization &&
            x.objectiveFromHomographies == y.objectiveFromHomographies &&
-           x.objectiveFromEpipole == y.objectiveFromEpipole && x.sigmas == y.sigmas &&
+           x.objectiveFromEpipole == y.objectiveFromEpipole &&
+           x.objectiveFromInitial == y.objectiveFromInitial && x.sigmas == y.sigmas &&
            x.planeConsistency == y.planeConsistency && x.status == y.status &&
            x.message == y.message;
 }
@@ -315,6 +316,44 @@ TEST(MultiHomography_Api, outputs_and_report)
     EXPECT_EQ(REFINE_HOMOGRAPHIES_INIT_HOMOGRAPHIES, rh.report.initialization);
     EXPECT_EQ(-1, rh.report.objectiveFromEpipole);
     EXPECT_EQ(rh.report.objectiveFromHomographies, rh.report.objective);
+}
+
+// INIT_INITIAL: (8) from the t of the caller's homographies. From the true ones it reaches at
+// least the lower of the usual two minima (in this scene, where both find the same minimum),
+// the three bits together keep the lowest, and the noise-free scene is recovered exactly.
+TEST(MultiHomography_Api, initialization_from_initial_homographies)
+{
+    const SyntheticScene sc = makeScene(11);
+    std::vector<Mat> masks;
+    for (const Mat& m : sc.srcPoints)
+        masks.push_back(Mat::ones(m.rows, 1, CV_8U));
+    const RefineHomographiesParams pBoth = paramsFor(REFINE_HOMOGRAPHIES_SUBSPACE);
+    const Result both = refine(sc.srcPoints, sc.dstPoints, pBoth);
+    const RefineHomographiesParams pInit = paramsFor(REFINE_HOMOGRAPHIES_SUBSPACE,
+                                                     REFINE_HOMOGRAPHIES_SOLVER_LM, true,
+                                                     REFINE_HOMOGRAPHIES_INIT_INITIAL);
+    const Result fromTruth = refine(sc.srcPoints, sc.dstPoints, pInit, masks, sc.homographies);
+    EXPECT_EQ(REFINE_HOMOGRAPHIES_INIT_INITIAL, fromTruth.report.initialization);
+    EXPECT_EQ(-1, fromTruth.report.objectiveFromHomographies);
+    EXPECT_EQ(-1, fromTruth.report.objectiveFromEpipole);
+    EXPECT_EQ(fromTruth.report.objective, fromTruth.report.objectiveFromInitial);
+    EXPECT_EQ(-1, both.report.objectiveFromInitial);
+    EXPECT_NEAR(both.report.objective, fromTruth.report.objective,
+                1e-6 * both.report.objective);
+
+    const RefineHomographiesParams pAll = paramsFor(
+        REFINE_HOMOGRAPHIES_SUBSPACE, REFINE_HOMOGRAPHIES_SOLVER_LM, true,
+        REFINE_HOMOGRAPHIES_INIT_BOTH | REFINE_HOMOGRAPHIES_INIT_INITIAL);
+    const RefineHomographiesReport all =
+        refine(sc.srcPoints, sc.dstPoints, pAll, masks, sc.homographies).report;
+    EXPECT_EQ(std::min(std::min(all.objectiveFromHomographies, all.objectiveFromEpipole),
+                       all.objectiveFromInitial), all.objective);
+    EXPECT_GE(all.objectiveFromInitial, 0);
+
+    const Result clean = refine(sc.cleanSrc, sc.cleanDst, pInit, noArray(), sc.homographies);
+    for (size_t i = 0; i < sc.homographies.size(); i++)
+        EXPECT_LT(norm(scaledToH33(clean.H[i]) - scaledToH33(sc.homographies[i]), NORM_INF),
+                  1e-8) << i;
 }
 
 TEST(MultiHomography_Api, dlt_report)

@@ -286,12 +286,17 @@ TEST(MultiHomography_BadInput, params)
     const int methods[] = {-1, 5, 100};
     for (int m : methods)
         EXPECT_REJECTED(run(sc.srcPoints, sc.dstPoints, withMethod(m)), "params.method");
-    const int inits[] = {0, 4, -1, 7};
+    const int inits[] = {0, 8, -1, 15};
     for (int init : inits)
     {
         RefineHomographiesParams p;
         p.initialization = init;
         EXPECT_REJECTED(run(sc.srcPoints, sc.dstPoints, p), "params.initialization");
+    }
+    {
+        RefineHomographiesParams p;  // t from the caller's homographies, which are missing
+        p.initialization = REFINE_HOMOGRAPHIES_INIT_INITIAL;
+        EXPECT_REJECTED(run(sc.srcPoints, sc.dstPoints, p), "initialHomographies");
     }
     const int solvers[] = {-1, 2, 3};
     for (int s : solvers)

@@ -63,13 +63,16 @@ std::string join(const std::vector<double>& v, const char* fmt)
     return s;
 }
 
-TEST(MultiHomography_RealData, merton1_subspace_beats_dlt)
+//! The measured corners of Merton College I's 6 planes and their true homographies.
+void loadMerton(std::vector<Mat>& src, std::vector<Mat>& dst, std::vector<Mat>& truth)
 {
     FileStorage fs(std::string(MH_DATA_DIR) + "/merton1/merton1.yml", FileStorage::READ);
     ASSERT_TRUE(fs.isOpened());
     const int n = (int)fs["numPlanes"];
     ASSERT_EQ(6, n);
-    std::vector<Mat> src(n), dst(n), truth(n);
+    src.resize(n);
+    dst.resize(n);
+    truth.resize(n);
     for (int k = 0; k < n; k++)
     {
         fs[cv::format("src_%d", k + 1)] >> src[k];
@@ -78,6 +81,13 @@ TEST(MultiHomography_RealData, merton1_subspace_beats_dlt)
         ASSERT_EQ(src[k].rows, dst[k].rows);
         ASSERT_EQ(Size(3, 3), truth[k].size());
     }
+}
+
+TEST(MultiHomography_RealData, merton1_subspace_beats_dlt)
+{
+    std::vector<Mat> src, dst, truth;
+    ASSERT_NO_FATAL_FAILURE(loadMerton(src, dst, truth));
+    const int n = (int)src.size();
     std::vector<Mat> Hd, Hs;
     RefineHomographiesReport rd, rs;
     const double rmsD = refineHomographies(src, dst, Hd, rd, withMethod(REFINE_HOMOGRAPHIES_DLT));
@@ -185,6 +195,38 @@ TEST(MultiHomography_RealData, adelaidermf_with_ransac_masks)
     }
     // Every scene with two labelled planes or more (14 of the 17).
     EXPECT_EQ(14, tested);
+}
+
+// The model test of BUNDLE on real data. Merton College I's planes were segmented in 3D and
+// its joint estimate is closer to the true homographies than the DLT (above): the test keeps
+// it. AdelaideRMF's bonhall (hand-labelled facades with relief) is where the joint estimate
+// predicts held-out points worse than the DLT (doc/experiments.md): the test rejects it, and
+// independentIfRejected then returns exactly the DLT homographies.
+TEST(MultiHomography_RealData, model_test_keeps_merton1_rejects_bonhall)
+{
+    RefineHomographiesParams p = withMethod(REFINE_HOMOGRAPHIES_BUNDLE);
+    std::vector<Mat> src, dst, truth, H;
+    ASSERT_NO_FATAL_FAILURE(loadMerton(src, dst, truth));
+    RefineHomographiesReport r;
+    refineHomographies(src, dst, H, r, p);
+    std::printf("[model test] merton1 BUNDLE: T = %.1f on %d dof, p = %.3g\n", r.modelTest,
+                r.modelTestDof, r.modelTestPValue);
+    EXPECT_EQ(5 * 6 - 7, r.modelTestDof);
+    EXPECT_GT(r.modelTestPValue, p.modelSignificance);
+    EXPECT_EQ(0, r.status & REFINE_HOMOGRAPHIES_MODEL_REJECTED);
+
+    const AdelaideScene sc = loadAdelaide(std::string(MH_DATA_DIR) + "/adelaidermf/bonhall.yml");
+    ASSERT_EQ(6u, sc.src.size());
+    p.independentIfRejected = true;
+    refineHomographies(sc.src, sc.dst, H, r, p, sc.masks);
+    std::printf("[model test] bonhall BUNDLE: T = %.1f on %d dof, p = %.3g\n", r.modelTest,
+                r.modelTestDof, r.modelTestPValue);
+    EXPECT_LT(r.modelTestPValue, p.modelSignificance);
+    EXPECT_NE(0, r.status & REFINE_HOMOGRAPHIES_MODEL_REJECTED);
+    EXPECT_NE(0, r.status & REFINE_HOMOGRAPHIES_INDEPENDENT_RETURNED);
+    std::vector<Mat> Hd;
+    refineHomographies(sc.src, sc.dst, Hd, r, withMethod(REFINE_HOMOGRAPHIES_DLT), sc.masks);
+    EXPECT_TRUE(bitIdentical(Hd, H));
 }
 
 } // namespace

@@ -2,18 +2,26 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
-// The experiment of Sect. 5.1.1 of Chen & Suter (2009): n planes of 20 points (3 in the paper),
-// sigma px of noise, the third plane r times noisier; error index (20) against the noise-free
-// points for the paper's 8 variants (DLT, proposed, BA-DLT-0/1, BA-pro-0/1, BA-GT-0/1;
-// 0 = objective (18), 1 = (17)) and the ML refinement. Prints a Markdown table of means and
-// medians per (sigma, r); optionally writes every error to a CSV file and draws the mean errors
-// in the layout of the paper's Figs. 2 and 3 (one panel per sigma, r on the abscissa).
+// The experiments of Sect. 5.1 of Chen & Suter (2009).
+// Sect. 5.1.1: n synthetic planes of 20 points (3 in the paper), sigma px of noise, the third
+// plane r times noisier. Sect. 5.1.2 (--merton=FILE): the same on real geometry, Merton College
+// I's corners "purified" onto their planes (triangulated from both views, projected onto the
+// plane's fit, reprojected by the true cameras), one plane (--noisy-plane) r times noisier.
+// Error index (20) against the noise-free points for the paper's 8 variants (DLT, proposed,
+// BA-DLT-0/1, BA-pro-0/1, BA-GT-0/1; 0 = objective (18), 1 = (17)) and the ML refinement.
+// Prints a Markdown table of means and medians per (sigma, r); optionally writes every error to
+// a CSV file and draws the errors in the layout of the paper's Figs. 2 and 3 (one panel per
+// sigma, r on the abscissa).
 //   accuracy_table [--scenes=100] [--sigmas=1,2.5] [--ratios=1,5] [--planes=3]
+//                  [--merton=samples/data/merton1/merton1.yml --noisy-plane=5]
 //                  [--csv=errors.csv] [--plot=prefix] [--progress]
+//                  [--convergence | --convergence-only]
 // --plot writes <prefix>_planes12.png, <prefix>_plane3.png (means, as the paper) and the same
-// with _median.
+// with _median. --convergence adds the study of Sect. 5.1.3: how often each initialization of
+// (8), and both together, reach the minimum reached from the true translation.
 // The paper's full grid: --sigmas=0.5,1,1.5,2,2.5 --ratios=1,2,3,4,5.
 
+#include <opencv2/calib3d.hpp>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -22,6 +30,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <sstream>
 
@@ -75,6 +84,145 @@ double median(std::vector<double> v)
 {
     std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
     return v[v.size() / 2];
+}
+
+// A protocol: the scene of one trial, and which plane is the noisy one.
+struct Protocol
+{
+    std::string name;
+    int planes, noisy;
+    std::function<multihomography::SyntheticScene(double sigma, double ratio, int seed)> scene;
+};
+
+// Sect. 5.1.1: generateSyntheticScene, the third plane noisier.
+Protocol syntheticProtocol(int planes)
+{
+    Protocol p;
+    p.name = cv::format("%d planes x 20 points", planes);
+    p.planes = planes;
+    p.noisy = 2;
+    p.scene = [planes](double sigma, double ratio, int seed) {
+        multihomography::SyntheticSceneParams sp;
+        sp.numPlanes = planes;
+        sp.sigma = sigma;
+        sp.ratio = ratio;
+        return multihomography::generateSyntheticScene(sp, seed);
+    };
+    return p;
+}
+
+// Sect. 5.1.2 on Merton College I (samples/data/merton1/merton1.yml): the measured corners of
+// each plane are triangulated with the true cameras, projected orthogonally onto the plane's
+// least-squares fit (the "purification"), and reprojected by both cameras. They then satisfy
+// the file's true homographies exactly (checked); every trial adds fresh Gaussian noise to both
+// views, sigma px, and r sigma on plane `noisy` (0-based).
+Protocol mertonProtocol(const String& file, int noisy)
+{
+    FileStorage fs(file, FileStorage::READ);
+    if (!fs.isOpened())
+        CV_Error(Error::StsError, "cannot read " + file);
+    Mat P1, P2;
+    fs["P1"] >> P1;
+    fs["P2"] >> P2;
+    const int n = (int)fs["numPlanes"];
+    if (P1.size() != Size(4, 3) || P2.size() != Size(4, 3) || n < 3 || noisy < 0 || noisy >= n)
+        CV_Error(Error::StsBadArg, file + ": expected P1, P2 (3x4), numPlanes >= 3 and "
+                 "--noisy-plane in 1..numPlanes");
+    multihomography::SyntheticScene clean;
+    for (int k = 1; k <= n; k++)
+    {
+        Mat src, dst, plane, H;
+        fs["src_" + std::to_string(k)] >> src;
+        fs["dst_" + std::to_string(k)] >> dst;
+        fs["plane_" + std::to_string(k)] >> plane;
+        fs["H_" + std::to_string(k)] >> H;
+        Mat X;
+        triangulatePoints(P1, P2, src.t(), dst.t(), X);
+        const Vec3d normal(plane.ptr<double>());
+        const double d = plane.at<double>(3);
+        Mat x1(src.rows, 2, CV_64F), x2(src.rows, 2, CV_64F);
+        for (int j = 0; j < src.rows; j++)
+        {
+            Vec3d Xj(X.at<double>(0, j), X.at<double>(1, j), X.at<double>(2, j));
+            Xj *= 1.0 / X.at<double>(3, j);
+            Xj -= (normal.dot(Xj) + d) * normal;
+            const Vec4d Xh(Xj[0], Xj[1], Xj[2], 1);
+            const Mat a = P1 * Mat(Xh), b = P2 * Mat(Xh);
+            x1.at<double>(j, 0) = a.at<double>(0) / a.at<double>(2);
+            x1.at<double>(j, 1) = a.at<double>(1) / a.at<double>(2);
+            x2.at<double>(j, 0) = b.at<double>(0) / b.at<double>(2);
+            x2.at<double>(j, 1) = b.at<double>(1) / b.at<double>(2);
+        }
+        Mat mapped;
+        perspectiveTransform(x1.reshape(2), mapped, H);
+        const double off = norm(mapped.reshape(1), x2, NORM_INF);
+        if (!(off < 1e-6))
+            CV_Error(Error::StsError, cv::format("%s: the purified points of plane %d are %g px "
+                                                 "off its true homography", file.c_str(), k, off));
+        clean.cleanSrc.push_back(x1);
+        clean.cleanDst.push_back(x2);
+        clean.homographies.push_back(H);
+    }
+    Protocol p;
+    p.name = cv::format("Merton College I, %d planes, plane %d noisier", n, noisy + 1);
+    p.planes = n;
+    p.noisy = noisy;
+    p.scene = [clean, noisy](double sigma, double ratio, int seed) {
+        multihomography::SyntheticScene sc = clean;
+        RNG rng((uint64)seed + 1);
+        sc.srcPoints.clear();
+        sc.dstPoints.clear();
+        for (size_t k = 0; k < clean.cleanSrc.size(); k++)
+        {
+            const double sk = sigma * ((int)k == noisy ? ratio : 1.0);
+            Mat a = clean.cleanSrc[k].clone(), b = clean.cleanDst[k].clone(), na(a.size(), CV_64F),
+                nb(b.size(), CV_64F);
+            rng.fill(na, RNG::NORMAL, 0, sk);
+            rng.fill(nb, RNG::NORMAL, 0, sk);
+            sc.srcPoints.push_back(a + na);
+            sc.dstPoints.push_back(b + nb);
+        }
+        return sc;
+    };
+    return p;
+}
+
+// Sect. 5.1.3: objective (8) from each initialization against its minimum reached from the true
+// translation (REFINE_HOMOGRAPHIES_INIT_INITIAL), which stands for the global minimum; a start
+// "misses" when it ends more than `kTolerance` (relative) above the lowest of the three.
+struct Convergence
+{
+    int trials = 0, missHomographies = 0, missEpipole = 0, missBoth = 0, missTruth = 0;
+    void add(const Convergence& o)
+    {
+        trials += o.trials;
+        missHomographies += o.missHomographies;
+        missEpipole += o.missEpipole;
+        missBoth += o.missBoth;
+        missTruth += o.missTruth;
+    }
+};
+
+const double kTolerance = 1e-6;
+
+void countConvergence(const multihomography::SyntheticScene& sc, Convergence& c)
+{
+    RefineHomographiesParams p;
+    p.method = REFINE_HOMOGRAPHIES_SUBSPACE;
+    p.initialization = REFINE_HOMOGRAPHIES_INIT_BOTH | REFINE_HOMOGRAPHIES_INIT_INITIAL;
+    std::vector<Mat> H, masks;
+    for (const Mat& m : sc.srcPoints)
+        masks.push_back(Mat::ones(m.rows, 1, CV_8U));
+    RefineHomographiesReport r;
+    refineHomographies(sc.srcPoints, sc.dstPoints, H, r, p, masks, sc.homographies);
+    const double fh = r.objectiveFromHomographies, fe = r.objectiveFromEpipole;
+    const double best = std::min(std::min(fh, fe), r.objectiveFromInitial);
+    const auto misses = [best](double f) { return f > best + kTolerance * std::max(best, 1.0); };
+    c.trials++;
+    c.missHomographies += misses(fh);
+    c.missEpipole += misses(fe);
+    c.missBoth += misses(std::min(fh, fe));
+    c.missTruth += misses(r.objectiveFromInitial);
 }
 
 // The homographies of one variant on one scene; the ground-truth start keeps every point.
@@ -175,6 +323,10 @@ int main(int argc, char** argv)
                              "{scenes|100|scenes per cell}{sigmas|1,2.5|noise levels (px)}"
                              "{ratios|1,5|noise ratios r of the third plane}"
                              "{planes|3|planes per scene (the third is the noisy one)}"
+                             "{merton||Sect. 5.1.2: purified Merton College I (its merton1.yml)}"
+                             "{noisy-plane|5|with --merton: the noisier plane (1-based)}"
+                             "{convergence||also the study of Sect. 5.1.3}"
+                             "{convergence-only||only the study of Sect. 5.1.3}"
                              "{csv||write every error to this CSV file}"
                              "{plot||draw <plot>_planes12[_median].png, <plot>_plane3[...].png}"
                              "{progress||print the progress to stderr}{help h||}");
@@ -187,13 +339,28 @@ int main(int argc, char** argv)
     const std::vector<double> sigmas = parseList(parser.get<String>("sigmas"));
     const std::vector<double> ratios = parseList(parser.get<String>("ratios"));
     const String csvPath = parser.get<String>("csv"), plotPrefix = parser.get<String>("plot");
-    const bool progress = parser.has("progress");
+    const String mertonFile = parser.get<String>("merton");
+    const int noisyPlane = parser.get<int>("noisy-plane");
+    const bool progress = parser.has("progress"), only = parser.has("convergence-only");
+    const bool convergence = only || parser.has("convergence");
     if (!parser.check() || scenes < 1 || planes < 3)
     {
         parser.printErrors();
         std::fprintf(stderr, "expected --scenes >= 1 and --planes >= 3\n");
         return 2;
     }
+    Protocol proto;
+    try
+    {
+        proto = mertonFile.empty() ? syntheticProtocol(planes)
+                                   : mertonProtocol(mertonFile, noisyPlane - 1);
+    }
+    catch (const cv::Exception& e)
+    {
+        std::fprintf(stderr, "%s\n", e.err.c_str());
+        return 1;
+    }
+    const int noisy = proto.noisy;
     std::ofstream csv;
     if (!csvPath.empty())
     {
@@ -205,44 +372,39 @@ int main(int argc, char** argv)
         }
         csv << "planes,sigma,ratio,variant,seed,plane,error\n";
     }
-    std::printf("Error index (20), %d scenes per cell, %d planes x 20 points (the third r times "
-                "noisier); mean (median)\n\n", scenes, planes);
+    std::printf("Error index (20), %d scenes per cell, %s (plane %d r times noisier); mean "
+                "(median)\n\n", scenes, proto.name.c_str(), noisy + 1);
     const int nv = (int)(sizeof(kVariants) / sizeof(kVariants[0]));
     const int cells = (int)(sigmas.size() * ratios.size());
     Means means, medians;  // per (sigma, r): [others, noisy plane][variant]
     int done = 0;
     for (double sigma : sigmas)
-        for (double ratio : ratios)
+        for (double ratio : only ? std::vector<double>() : ratios)
         {
             std::vector<std::vector<double> >& mean2 = means[{sigma, ratio}];
             std::vector<std::vector<double> >& median2 = medians[{sigma, ratio}];
             mean2.assign(2, std::vector<double>(nv));
             median2 = mean2;
-            std::printf("sigma %.1f, r %g\n\n| variant | planes other than 3 | plane 3 |\n"
-                        "|---|---|---|\n", sigma, ratio);
+            std::printf("sigma %.1f, r %g\n\n| variant | planes other than %d | plane %d |\n"
+                        "|---|---|---|\n", sigma, ratio, noisy + 1, noisy + 1);
             for (int vi = 0; vi < nv; vi++)
             {
                 const Variant& v = kVariants[vi];
-                std::vector<double> others, noisy;
+                std::vector<double> others, noisyErrors;
                 int failed = 0;
                 for (int seed = 0; seed < scenes; seed++)
                 {
-                    multihomography::SyntheticSceneParams sp;
-                    sp.numPlanes = planes;
-                    sp.sigma = sigma;
-                    sp.ratio = ratio;
-                    const multihomography::SyntheticScene sc =
-                        multihomography::generateSyntheticScene(sp, seed);
+                    const multihomography::SyntheticScene sc = proto.scene(sigma, ratio, seed);
                     try
                     {
                         const std::vector<Mat> H = estimate(v, sc);
-                        for (int k = 0; k < planes; k++)
+                        for (int k = 0; k < proto.planes; k++)
                         {
                             const double e = multihomography::homographyErrorIndex(
                                 H[k], sc.cleanSrc[k], sc.cleanDst[k]);
-                            (k == 2 ? noisy : others).push_back(e);
+                            (k == noisy ? noisyErrors : others).push_back(e);
                             if (csv.is_open())
-                                csv << planes << ',' << sigma << ',' << ratio << ',' << v.name
+                                csv << proto.planes << ',' << sigma << ',' << ratio << ',' << v.name
                                     << ',' << seed << ',' << k + 1 << ',' << e << '\n';
                         }
                     }
@@ -252,9 +414,9 @@ int main(int argc, char** argv)
                     }
                 }
                 mean2[0][vi] = mean(others);
-                mean2[1][vi] = mean(noisy);
+                mean2[1][vi] = mean(noisyErrors);
                 median2[0][vi] = median(others);
-                median2[1][vi] = median(noisy);
+                median2[1][vi] = median(noisyErrors);
                 std::printf("| %s | %.3f (%.3f) | %.3f (%.3f) |%s\n", v.name, mean2[0][vi],
                             median2[0][vi], mean2[1][vi], median2[1][vi],
                             failed ? cv::format(" %d failed", failed).c_str() : "");
@@ -266,9 +428,39 @@ int main(int argc, char** argv)
             std::printf("\n");
             std::fflush(stdout);
         }
+    if (convergence)
+    {
+        // Sect. 5.1.3, over the same scenes.
+        std::printf("Sect. 5.1.3: trials in which objective (8) from each initialization ends "
+                    "above the lowest minimum found (relative tolerance %g), the minimum from "
+                    "the true t included\n\n| sigma | r | trials | from M (INIT_HOMOGRAPHIES) "
+                    "| from the epipole | both (INIT_BOTH) | from the true t |\n"
+                    "|---|---|---|---|---|---|---|\n", kTolerance);
+        Convergence total;
+        for (double sigma : sigmas)
+            for (double ratio : ratios)
+            {
+                Convergence c;
+                for (int seed = 0; seed < scenes; seed++)
+                {
+                    try
+                    {
+                        countConvergence(proto.scene(sigma, ratio, seed), c);
+                    }
+                    catch (const cv::Exception&)
+                    {
+                    }
+                }
+                std::printf("| %.1f | %g | %d | %d | %d | %d | %d |\n", sigma, ratio, c.trials,
+                            c.missHomographies, c.missEpipole, c.missBoth, c.missTruth);
+                total.add(c);
+            }
+        std::printf("| all | | %d | %d | %d | %d | %d |\n\n", total.trials,
+                    total.missHomographies, total.missEpipole, total.missBoth, total.missTruth);
+    }
     if (progress)
         std::fprintf(stderr, "\n");
-    if (!plotPrefix.empty())
+    if (!plotPrefix.empty() && !only)
     {
         // Panels read the noisy plane's curves from index 1, the others' from index 0; the
         // paper plots means, the medians show the typical scene.
@@ -282,8 +474,9 @@ int main(int argc, char** argv)
                     md[kv.first] = {kv.second[which]};
                 drawFigure(plotPrefix + (which ? "_plane3" : "_planes12") +
                                (useMedian ? "_median.png" : ".png"),
-                           cv::format("%d planes, %s: %s error index (20) against r", planes,
-                                      which ? "the noisy plane 3" : "the other planes",
+                           cv::format("%s: %s, %s error index (20) against r",
+                                      proto.name.c_str(),
+                                      which ? "the noisy plane" : "the other planes",
                                       useMedian ? "median" : "mean"),
                            sigmas, ratios, m, md);
             }

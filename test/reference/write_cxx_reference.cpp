@@ -37,7 +37,9 @@ static void writeCase(FileStorage& fs, const char* name, const std::vector<Mat>&
        << "solver" << p.solver << "inlierThreshold" << p.inlierThreshold << "bundleObjective"
        << p.bundleObjective << "refinementStart" << p.refinementStart << "refinementCriteria"
        << "{" << "type" << p.refinementCriteria.type << "maxCount"
-       << p.refinementCriteria.maxCount << "epsilon" << p.refinementCriteria.epsilon << "}";
+       << p.refinementCriteria.maxCount << "epsilon" << p.refinementCriteria.epsilon << "}"
+       << "modelSignificance" << p.modelSignificance << "independentIfRejected"
+       << (int)p.independentIfRejected;
     if (!p.cameraMatrix1.empty())
         fs << "cameraMatrix1" << p.cameraMatrix1 << "cameraMatrix2" << p.cameraMatrix2;
     fs << "}";
@@ -60,7 +62,9 @@ static void writeCase(FileStorage& fs, const char* name, const std::vector<Mat>&
         fs << "planeConsistency" << Mat(r.planeConsistency) << "status" << r.status << "message"
            << r.message << "refinementInitialCost" << r.refinementInitialCost << "refinementCost"
            << r.refinementCost << "refinementIterations" << r.refinementIterations << "rotation"
-           << r.rotation << "translation" << r.translation << "}";
+           << r.rotation << "translation" << r.translation << "objectiveFromInitial"
+           << r.objectiveFromInitial << "modelTest" << r.modelTest << "modelTestDof"
+           << r.modelTestDof << "modelTestPValue" << r.modelTestPValue << "}";
     }
     fs << "}";
 }
@@ -133,6 +137,17 @@ int main(int argc, char** argv)
     p.cameraMatrix1 = (Mat_<double>(3, 3) << 500, 0, 0, 0, 500, 0, 0, 0, 1);
     p.cameraMatrix2 = p.cameraMatrix1;
     writeCase(fs, "bundle_calibrated", sc.srcPoints, sc.dstPoints, p, true);
+    // (8) also from the true t, and the model test with a fallback that fires (significance
+    // 0.999 rejects almost any scene).
+    p = RefineHomographiesParams();
+    p.initialization = REFINE_HOMOGRAPHIES_INIT_BOTH | REFINE_HOMOGRAPHIES_INIT_INITIAL;
+    writeCase(fs, "subspace_init_initial", sc.srcPoints, sc.dstPoints, p, true,
+              masksDropping(sc.srcPoints, 0), sc.homographies);
+    p = RefineHomographiesParams();
+    p.method = REFINE_HOMOGRAPHIES_BUNDLE;
+    p.modelSignificance = 0.999;
+    p.independentIfRejected = true;
+    writeCase(fs, "bundle_rejected_fallback", sc.srcPoints, sc.dstPoints, p, true);
     fs << "]";
     return 0;
 }

@@ -14,6 +14,13 @@ double chiSquareQuantile(double dof, double z)
     return dof * c * c * c;
 }
 
+double chiSquareUpperTail(double x, double dof)
+{
+    const double a = 2.0 / (9.0 * dof);
+    const double z = (std::cbrt(std::max(x, 0.0) / dof) - (1.0 - a)) / std::sqrt(a);
+    return 0.5 * std::erfc(z / std::sqrt(2.0));
+}
+
 bool singleHomographyExplains(const std::vector<PlanePoints>& planes, const PlanePoints& all,
                               const std::vector<double>& separateSampson,
                               const std::vector<double>& sigmas, double s, double sp,

@@ -13,6 +13,10 @@ namespace cv { namespace multihomography { namespace detail {
 //! standard normal quantile (3.09 for 0.999).
 double chiSquareQuantile(double dof, double z);
 
+//! Upper tail probability P(X > x) of the chi-square distribution with `dof` degrees of freedom,
+//! by the same Wilson-Hilferty approximation (good to about 1e-3 absolute from 3 dof on).
+double chiSquareUpperTail(double x, double dof);
+
 /** Whether all planes are explained by one homography within the noise (pure rotation, or one
 physical plane): a likelihood-ratio test on the Sampson errors. With \f$S_{1,i}\f$ the Sampson
 error on plane i of the single DLT homography of all points, \f$S_i\f$ that of plane i's own

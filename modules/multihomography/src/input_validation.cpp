@@ -78,7 +78,8 @@ std::vector<Eigen::Matrix3d> readInitialHomographies(InputArrayOfArrays initialH
 {
     if (initialHomographies.empty())
         CV_Error(Error::StsBadArg, "initialHomographies: REFINE_HOMOGRAPHIES_START_INITIAL "
-                                   "expects one 3x3 homography per plane, got none");
+                                   "and REFINE_HOMOGRAPHIES_INIT_INITIAL expect one 3x3 "
+                                   "homography per plane, got none");
     if (!isArrayOfArrays(initialHomographies) || (int)initialHomographies.total() != numPlanes)
         CV_Error_(Error::StsBadSize, ("initialHomographies: expected one 3x3 matrix per plane "
                                       "(%d)", numPlanes));
@@ -187,10 +188,11 @@ void validateParams(const RefineHomographiesParams& params, int n)
         CV_Error_(Error::StsBadArg, ("srcPoints: REFINE_HOMOGRAPHIES_RANK4 expects at least 5 "
                                      "planes, got %d", n));
     const int init = params.initialization;
-    if (init < REFINE_HOMOGRAPHIES_INIT_HOMOGRAPHIES || init > REFINE_HOMOGRAPHIES_INIT_BOTH)
+    const int allInits = REFINE_HOMOGRAPHIES_INIT_BOTH | REFINE_HOMOGRAPHIES_INIT_INITIAL;
+    if (init <= 0 || (init & ~allInits) != 0)
         CV_Error_(Error::StsBadArg, ("params.initialization: expected a non-empty combination "
-                                     "of REFINE_HOMOGRAPHIES_INIT_HOMOGRAPHIES (1) and "
-                                     "_INIT_EPIPOLE (2), got %d", init));
+                                     "of REFINE_HOMOGRAPHIES_INIT_HOMOGRAPHIES (1), "
+                                     "_INIT_EPIPOLE (2) and _INIT_INITIAL (4), got %d", init));
     if (params.solver != REFINE_HOMOGRAPHIES_SOLVER_LM &&
         params.solver != REFINE_HOMOGRAPHIES_SOLVER_ALTERNATION)
         CV_Error_(Error::StsBadArg, ("params.solver: expected REFINE_HOMOGRAPHIES_SOLVER_LM (0) "
@@ -218,6 +220,9 @@ void validateParams(const RefineHomographiesParams& params, int n)
     if (!(params.inlierThreshold > 0) || !std::isfinite(params.inlierThreshold))
         CV_Error_(Error::StsBadArg, ("params.inlierThreshold: expected a positive finite "
                                      "threshold in pixels, got %g", params.inlierThreshold));
+    if (!(params.modelSignificance >= 0 && params.modelSignificance < 1))
+        CV_Error_(Error::StsBadArg, ("params.modelSignificance: expected a probability in "
+                                     "[0, 1), got %g", params.modelSignificance));
     const bool refine = m == REFINE_HOMOGRAPHIES_BUNDLE || m == REFINE_HOMOGRAPHIES_ML;
     if (m == REFINE_HOMOGRAPHIES_SUBSPACE || refine)
     {

@@ -18,7 +18,7 @@ std::vector<PlanePoints> readPlanes(InputArrayOfArrays srcPoints, InputArrayOfAr
                                     double inlierThreshold);
 
 //! The caller's initial homographies (one invertible 3x3 per plane), for
-//! REFINE_HOMOGRAPHIES_START_INITIAL.
+//! REFINE_HOMOGRAPHIES_START_INITIAL and REFINE_HOMOGRAPHIES_INIT_INITIAL.
 std::vector<Eigen::Matrix3d> readInitialHomographies(InputArrayOfArrays initialHomographies,
                                                      int numPlanes);
 

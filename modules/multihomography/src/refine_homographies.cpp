@@ -26,14 +26,17 @@ RefineHomographiesParams::RefineHomographiesParams()
       inlierThreshold(3.0),
       bundleObjective(REFINE_HOMOGRAPHIES_TRANSFER_WEIGHTED),
       refinementStart(REFINE_HOMOGRAPHIES_START_SUBSPACE),
-      refinementCriteria(TermCriteria::COUNT + TermCriteria::EPS, 500, 1e-10)
+      refinementCriteria(TermCriteria::COUNT + TermCriteria::EPS, 500, 1e-10),
+      modelSignificance(1e-3),
+      independentIfRejected(false)
 {
 }
 
 RefineHomographiesReport::RefineHomographiesReport()
     : objective(0), iterations(0), initialization(0), objectiveFromHomographies(-1),
-      objectiveFromEpipole(-1), status(REFINE_HOMOGRAPHIES_OK), refinementInitialCost(-1),
-      refinementCost(-1), refinementIterations(0)
+      objectiveFromEpipole(-1), objectiveFromInitial(-1), status(REFINE_HOMOGRAPHIES_OK),
+      refinementInitialCost(-1), refinementCost(-1), refinementIterations(0), modelTest(-1),
+      modelTestDof(0), modelTestPValue(-1)
 {
 }
 
@@ -199,6 +202,12 @@ Estimates estimateDltMethod(const std::vector<PlaneDlt>& dlts, RefineHomographie
 
 const char* statusMessage(int status)
 {
+    if (status & REFINE_HOMOGRAPHIES_INDEPENDENT_RETURNED)
+        return "the model test rejected one shared motion (see modelTestPValue): every plane "
+               "received its own DLT homography (independentIfRejected)";
+    if (status & REFINE_HOMOGRAPHIES_MODEL_REJECTED)
+        return "the model test rejected one shared motion (see modelTestPValue): the joint "
+               "estimate may predict new points worse than independent homographies";
     if (status & REFINE_HOMOGRAPHIES_SINGLE_HOMOGRAPHY)
         return "all planes are consistent with one homography (pure rotation or a single "
                "plane): the translation is undefined and every plane received the joint "
@@ -230,8 +239,8 @@ const char* const kNoEpipoleForTwoPlanes =
 // null when that initialization is not wanted or not available; it does not depend on the
 // weights, so the caller computes it once for all reweighting rounds.
 CoreSolution solveCore(const std::vector<Vector9d>& h, const std::vector<Matrix9d>& cov,
-                       const Eigen::Vector3d* epipole, const RefineHomographiesParams& params,
-                       RefineHomographiesReport& report,
+                       const Eigen::Vector3d* epipole, const Eigen::Vector3d* initialT,
+                       const RefineHomographiesParams& params, RefineHomographiesReport& report,
                        std::vector<CoreModel>* solutions = nullptr)
 {
     const int n = (int)h.size();
@@ -250,6 +259,8 @@ CoreSolution solveCore(const std::vector<Vector9d>& h, const std::vector<Matrix9
     }
     if (epipole)
         starts.push_back(std::make_pair((int)REFINE_HOMOGRAPHIES_INIT_EPIPOLE, *epipole));
+    if (initialT)
+        starts.push_back(std::make_pair((int)REFINE_HOMOGRAPHIES_INIT_INITIAL, *initialT));
     if (starts.empty())
         CV_Error(Error::StsBadArg, kNoEpipoleForTwoPlanes);
 
@@ -268,8 +279,10 @@ CoreSolution solveCore(const std::vector<Vector9d>& h, const std::vector<Matrix9
             solutions->push_back(sol.model);
         if (start.first == REFINE_HOMOGRAPHIES_INIT_HOMOGRAPHIES)
             report.objectiveFromHomographies = sol.objective;
-        else
+        else if (start.first == REFINE_HOMOGRAPHIES_INIT_EPIPOLE)
             report.objectiveFromEpipole = sol.objective;
+        else
+            report.objectiveFromInitial = sol.objective;
         if (sol.objective < best.objective || !std::isfinite(best.objective))
         {
             best = sol;
@@ -323,6 +336,7 @@ struct JointState
 
 Estimates estimateJointly(const std::vector<PlanePoints>& pixelPlanes,
                           const std::vector<PlaneDlt>& dlts,
+                          const std::vector<Eigen::Matrix3d>& initialHomographies,
                           const RefineHomographiesParams& params,
                           RefineHomographiesReport& report, JointState* state = nullptr)
 {
@@ -414,6 +428,16 @@ Estimates estimateJointly(const std::vector<PlanePoints>& pixelPlanes,
         if (!haveEpipole)
             report.status |= REFINE_HOMOGRAPHIES_NO_EPIPOLE;
     }
+    // The caller's t (REFINE_HOMOGRAPHIES_INIT_INITIAL): the plain null space of their M in
+    // the joint frame.
+    Eigen::Vector3d initialT;
+    if (!initialHomographies.empty())
+    {
+        std::vector<Vector9d> hInit(n);
+        for (int i = 0; i < n; i++)
+            hInit[i] = vecRowMajor(f.Tp * initialHomographies[i] * f.T.inverse()).normalized();
+        initialT = translationFromHomographies(hInit, cov, false).t;
+    }
     CoreSolution best;
     Matrix94d U;
     std::vector<Eigen::MatrixXd> Uown(n);
@@ -424,7 +448,8 @@ Estimates estimateJointly(const std::vector<PlanePoints>& pixelPlanes,
     {
         if (state)
             state->solutions.clear();
-        best = solveCore(h, cov, haveEpipole ? &epipole : nullptr, params, report,
+        best = solveCore(h, cov, haveEpipole ? &epipole : nullptr,
+                         initialHomographies.empty() ? nullptr : &initialT, params, report,
                          state ? &state->solutions : nullptr);
         U = subspaceBasis(best.model);
         double worst = 0;
@@ -564,7 +589,7 @@ std::vector<MotionModel> refinementStarts(const std::vector<PlanePoints>& pixelP
     std::vector<MotionModel> starts;
     if (params.refinementStart == REFINE_HOMOGRAPHIES_START_SUBSPACE)
     {
-        out = estimateJointly(pixelPlanes, dlts, params, report, &js);
+        out = estimateJointly(pixelPlanes, dlts, initialHomographies, params, report, &js);
         if (!js.single)
         {
             for (const CoreModel& c : js.solutions)
@@ -720,6 +745,27 @@ Estimates estimateByRefinement(const std::vector<PlanePoints>& pixelPlanes,
     return out;
 }
 
+// The model test (RefineHomographiesReport::modelTest) from the planes' consistencies; true when
+// it rejects the shared motion.
+bool testModel(const RefineHomographiesParams& params, RefineHomographiesReport& report)
+{
+    const int n = (int)report.planeConsistency.size();
+    if (params.method == REFINE_HOMOGRAPHIES_DLT || params.method == REFINE_HOMOGRAPHIES_RANK4 ||
+        n < 2 || (report.status & REFINE_HOMOGRAPHIES_SINGLE_HOMOGRAPHY))
+        return false;
+    const bool calibrated = params.method != REFINE_HOMOGRAPHIES_SUBSPACE &&
+                            !params.cameraMatrix1.empty();
+    report.modelTest = 0;
+    for (double c : report.planeConsistency)
+        report.modelTest += c;
+    report.modelTestDof = 5 * n - (calibrated ? 5 : 7);
+    report.modelTestPValue = chiSquareUpperTail(report.modelTest, report.modelTestDof);
+    if (!(report.modelTestPValue < params.modelSignificance))
+        return false;
+    report.status |= REFINE_HOMOGRAPHIES_MODEL_REJECTED;
+    return true;
+}
+
 } // namespace
 }} // namespace multihomography::detail
 
@@ -737,14 +783,26 @@ double refineHomographies(InputArrayOfArrays srcPoints, InputArrayOfArrays dstPo
     report = RefineHomographiesReport();
     const bool refine = params.method == REFINE_HOMOGRAPHIES_BUNDLE ||
                         params.method == REFINE_HOMOGRAPHIES_ML;
+    // The caller's homographies start BUNDLE/ML (START_INITIAL) or give one t for (8)
+    // (INIT_INITIAL, n >= 3); either way `initial` is empty when they are not used.
+    const bool subspaceRuns = params.method == REFINE_HOMOGRAPHIES_SUBSPACE ||
+                              (refine && params.refinementStart ==
+                                             REFINE_HOMOGRAPHIES_START_SUBSPACE);
     std::vector<Eigen::Matrix3d> initial;
-    if (refine && params.refinementStart == REFINE_HOMOGRAPHIES_START_INITIAL)
+    if ((refine && params.refinementStart == REFINE_HOMOGRAPHIES_START_INITIAL) ||
+        (subspaceRuns && (params.initialization & REFINE_HOMOGRAPHIES_INIT_INITIAL) && n >= 3))
         initial = readInitialHomographies(initialHomographies, n);
     const std::vector<PlaneDlt> dlts = perPlaneDlt(planes);
-    const Estimates est = params.method == REFINE_HOMOGRAPHIES_DLT
-                              ? estimateDltMethod(dlts, report)
-                          : refine ? estimateByRefinement(planes, dlts, initial, params, report)
-                                   : estimateJointly(planes, dlts, params, report);
+    Estimates est = params.method == REFINE_HOMOGRAPHIES_DLT
+                        ? estimateDltMethod(dlts, report)
+                    : refine ? estimateByRefinement(planes, dlts, initial, params, report)
+                             : estimateJointly(planes, dlts, initial, params, report);
+    if (testModel(params, report) && params.independentIfRejected)
+    {
+        report.status |= REFINE_HOMOGRAPHIES_INDEPENDENT_RETURNED;
+        RefineHomographiesReport unused;
+        est = estimateDltMethod(dlts, unused);
+    }
     report.message = statusMessage(report.status);
 
     std::vector<Mat> H(n);

@@ -97,7 +97,12 @@ enum RefineHomographiesInitialization
     //! matrix estimated from all points by the normalized 8-point algorithm.
     REFINE_HOMOGRAPHIES_INIT_EPIPOLE = 2,
     //! Run both and keep the result with the lower objective (8) (the default).
-    REFINE_HOMOGRAPHIES_INIT_BOTH = 3
+    REFINE_HOMOGRAPHIES_INIT_BOTH = 3,
+    //! \f$t\f$ from the caller's `initialHomographies` (the null space of their \f$M\f$, not
+    //! weighted); needs \f$n \ge 3\f$. Meant for studies with the ground truth (Sect. 5.1.3 of
+    //! @cite ChenSuter2009: the minimum of (8) reached from the true \f$t\f$ stands for the
+    //! global one); combined with the other bits, the lowest objective (8) wins.
+    REFINE_HOMOGRAPHIES_INIT_INITIAL = 4
 };
 
 //! Solvers of objective (8).
@@ -137,7 +142,17 @@ enum RefineHomographiesStatus
     //! The BUNDLE or ML refinement stopped at refinementCriteria.maxCount before meeting
     //! refinementCriteria.epsilon, or could not evaluate its start (a point mapped to infinity;
     //! the start is then returned).
-    REFINE_HOMOGRAPHIES_REFINEMENT_NOT_CONVERGED = 64
+    REFINE_HOMOGRAPHIES_REFINEMENT_NOT_CONVERGED = 64,
+    //! The model test rejected one shared motion for all planes: the p-value of
+    //! RefineHomographiesReport::modelTest is below RefineHomographiesParams::modelSignificance.
+    //! The data (lens distortion, non-planar or mislabelled points, independently moving planes)
+    //! do not support the joint estimate, which may then predict new points worse than the
+    //! independent DLT.
+    REFINE_HOMOGRAPHIES_MODEL_REJECTED = 128,
+    //! The model was rejected and RefineHomographiesParams::independentIfRejected was set: every
+    //! plane received its own normalized DLT homography (and covariance), as with
+    //! REFINE_HOMOGRAPHIES_DLT; the rest of the report still describes the rejected joint fit.
+    REFINE_HOMOGRAPHIES_INDEPENDENT_RETURNED = 256
 };
 
 /** @brief Parameters of cv::refineHomographies.
@@ -181,6 +196,13 @@ struct CV_EXPORTS_W_SIMPLE RefineHomographiesParams
     //! Other methods ignore them.
     CV_PROP_RW Mat cameraMatrix1;
     CV_PROP_RW Mat cameraMatrix2;
+    //! Significance level of the model test (see RefineHomographiesReport::modelTest): below it
+    //! the status gets REFINE_HOMOGRAPHIES_MODEL_REJECTED. 0.001 by default; 0 never rejects.
+    CV_PROP_RW double modelSignificance;
+    //! When the model test rejects the shared motion, return the independent normalized DLT
+    //! homographies instead of the joint ones (REFINE_HOMOGRAPHIES_INDEPENDENT_RETURNED).
+    //! false by default.
+    CV_PROP_RW bool independentIfRejected;
 };
 
 /** @brief What cv::refineHomographies found, besides the homographies.
@@ -209,12 +231,13 @@ struct CV_EXPORTS_W_SIMPLE RefineHomographiesReport
     CV_PROP_RW double objective;
     //! Iterations of the solver of (8) for the winning initialization.
     CV_PROP_RW int iterations;
-    //! The initialization that won: REFINE_HOMOGRAPHIES_INIT_HOMOGRAPHIES or
-    //! REFINE_HOMOGRAPHIES_INIT_EPIPOLE; 0 when none ran.
+    //! The initialization that won: REFINE_HOMOGRAPHIES_INIT_HOMOGRAPHIES,
+    //! REFINE_HOMOGRAPHIES_INIT_EPIPOLE or REFINE_HOMOGRAPHIES_INIT_INITIAL; 0 when none ran.
     CV_PROP_RW int initialization;
     //! Objective (8) reached from each initialization (-1 when that one did not run).
     CV_PROP_RW double objectiveFromHomographies;
     CV_PROP_RW double objectiveFromEpipole;
+    CV_PROP_RW double objectiveFromInitial;
     //! Per-plane noise estimate \f$\hat\sigma_i\f$ (pixels): the square root of the plane's
     //! minimal Sampson error (its DLT refined by iteratively reweighted DLT) over \f$2 p_i - 8\f$
     //! degrees of freedom; planes with exactly 4 points get the pooled estimate of the others.
@@ -247,6 +270,18 @@ struct CV_EXPORTS_W_SIMPLE RefineHomographiesReport
     //! most points lie in front of both cameras; empty otherwise.
     CV_PROP_RW Mat rotation;
     CV_PROP_RW Mat translation;
+    //! Model test: does one motion explain all planes? The statistic is the sum of
+    //! `planeConsistency` over the planes,
+    //! \f[T = \sum_i \frac{S_i(\hat{\mathcal{H}}_i) - S_i(\mathcal{H}^{DLT}_i)}{\hat\sigma_i^2},\f]
+    //! with \f$S_i\f$ the Sampson error of plane i: the joint fit has \f$3n + 7\f$ unknowns
+    //! (\f$3n + 5\f$ calibrated) against \f$8n\f$ for independent homographies, so \f$T\f$
+    //! is about \f$\chi^2\f$ with `modelTestDof` \f$= 5n - 7\f$ (\f$5n - 5\f$) degrees of
+    //! freedom when the model holds (a likelihood-ratio test of the nested models).
+    //! `modelTestPValue` is \f$P(\chi^2 > T)\f$ (Wilson-Hilferty approximation). -1, 0, -1 for
+    //! DLT, RANK4 and when one homography explains all planes.
+    CV_PROP_RW double modelTest;
+    CV_PROP_RW int modelTestDof;
+    CV_PROP_RW double modelTestPValue;
 };
 
 /** @brief Jointly refines the homographies of several planes seen in the same two views.

@@ -174,6 +174,7 @@ def test_enums():
     assert cv.REFINE_HOMOGRAPHIES_INIT_HOMOGRAPHIES == 1
     assert cv.REFINE_HOMOGRAPHIES_INIT_EPIPOLE == 2
     assert cv.REFINE_HOMOGRAPHIES_INIT_BOTH == 3
+    assert cv.REFINE_HOMOGRAPHIES_INIT_INITIAL == 4
     assert cv.REFINE_HOMOGRAPHIES_SOLVER_LM == 0
     assert cv.REFINE_HOMOGRAPHIES_SOLVER_ALTERNATION == 1
     assert cv.REFINE_HOMOGRAPHIES_OK == 0
@@ -184,6 +185,8 @@ def test_enums():
     assert cv.REFINE_HOMOGRAPHIES_PLANES_REWEIGHTED == 16
     assert cv.REFINE_HOMOGRAPHIES_INCONSISTENT_PLANE == 32
     assert cv.REFINE_HOMOGRAPHIES_REFINEMENT_NOT_CONVERGED == 64
+    assert cv.REFINE_HOMOGRAPHIES_MODEL_REJECTED == 128
+    assert cv.REFINE_HOMOGRAPHIES_INDEPENDENT_RETURNED == 256
     assert cv.REFINE_HOMOGRAPHIES_BUNDLE == 3
     assert cv.REFINE_HOMOGRAPHIES_ML == 4
     assert cv.REFINE_HOMOGRAPHIES_TRANSFER_WEIGHTED == 0
@@ -205,6 +208,8 @@ def test_params_defaults():
     assert p.refinementStart == cv.REFINE_HOMOGRAPHIES_START_SUBSPACE
     assert tuple(p.refinementCriteria) == (cv.TERM_CRITERIA_COUNT + cv.TERM_CRITERIA_EPS, 500, 1e-10)
     assert is_empty(p.cameraMatrix1) and is_empty(p.cameraMatrix2)
+    assert p.modelSignificance == 1e-3
+    assert p.independentIfRejected is False
 
 
 def test_refinement_params_round_trip():
@@ -219,6 +224,48 @@ def test_refinement_params_round_trip():
     assert p.refinementStart == cv.REFINE_HOMOGRAPHIES_START_DLT
     assert tuple(p.refinementCriteria) == (cv.TERM_CRITERIA_COUNT, 7, 0.0)
     assert np.array_equal(p.cameraMatrix1, K) and np.array_equal(p.cameraMatrix2, 2 * K)
+    p.modelSignificance = 0.05
+    p.independentIfRejected = True
+    assert (p.modelSignificance, p.independentIfRejected) == (0.05, True)
+
+
+def test_model_test_and_fallback():
+    # Plane 3 replaced by a plane of another scene (other cameras): no shared motion explains
+    # it, the test rejects, and independentIfRejected returns the independent DLT homographies.
+    sc = cv.multihomography.generateSyntheticScene(cv.multihomography.SyntheticSceneParams(), 5)
+    other = cv.multihomography.generateSyntheticScene(cv.multihomography.SyntheticSceneParams(), 6)
+    src, dst = list(sc.srcPoints), list(sc.dstPoints)
+    src[2], dst[2] = other.srcPoints[2], other.dstPoints[2]
+    p = cv.RefineHomographiesParams()
+    p.method = cv.REFINE_HOMOGRAPHIES_BUNDLE
+    _, H, r = cv.refineHomographiesWithReport(src, dst, params=p)
+    assert r.modelTestDof == 5 * 3 - 7
+    assert r.modelTest == pytest.approx(sum(r.planeConsistency), rel=1e-12)
+    assert r.modelTestPValue < p.modelSignificance
+    assert r.status & cv.REFINE_HOMOGRAPHIES_MODEL_REJECTED
+    assert not r.status & cv.REFINE_HOMOGRAPHIES_INDEPENDENT_RETURNED
+    p.independentIfRejected = True
+    _, H, r = cv.refineHomographiesWithReport(src, dst, params=p)
+    assert r.status & cv.REFINE_HOMOGRAPHIES_INDEPENDENT_RETURNED
+    d = cv.RefineHomographiesParams()
+    d.method = cv.REFINE_HOMOGRAPHIES_DLT
+    _, Hd = cv.refineHomographies(src, dst, params=d)
+    for a, b in zip(H, Hd):
+        assert np.array_equal(a, b)
+
+
+def test_init_initial_needs_initial_homographies():
+    sc = cv.multihomography.generateSyntheticScene(cv.multihomography.SyntheticSceneParams(), 1)
+    p = cv.RefineHomographiesParams()
+    p.initialization = cv.REFINE_HOMOGRAPHIES_INIT_BOTH | cv.REFINE_HOMOGRAPHIES_INIT_INITIAL
+    with pytest.raises(cv.error, match="initialHomographies"):
+        cv.refineHomographiesWithReport(sc.srcPoints, sc.dstPoints, params=p)
+    masks = [np.ones((len(s), 1), np.uint8) for s in sc.srcPoints]
+    _, _, r = cv.refineHomographiesWithReport(sc.srcPoints, sc.dstPoints, params=p, masks=masks,
+                                              initialHomographies=sc.homographies)
+    assert r.objectiveFromInitial >= 0
+    assert r.objective == min(r.objectiveFromHomographies, r.objectiveFromEpipole,
+                              r.objectiveFromInitial)
 
 
 def test_params_round_trip():
@@ -245,12 +292,15 @@ def test_params_round_trip():
 def test_report_default_fields():
     r = cv.RefineHomographiesReport()
     for name in ("t", "subspace", "normalization", "objective", "iterations", "initialization",
-                 "objectiveFromHomographies", "objectiveFromEpipole", "sigmas", "covariances",
-                 "planeConsistency", "status", "message"):
+                 "objectiveFromHomographies", "objectiveFromEpipole", "objectiveFromInitial",
+                 "sigmas", "covariances", "planeConsistency", "status", "message", "modelTest",
+                 "modelTestDof", "modelTestPValue"):
         assert hasattr(r, name), name
     assert is_empty(r.t) and is_empty(r.subspace)
     assert len(r.normalization) == 0 and len(r.covariances) == 0 and len(r.sigmas) == 0
     assert len(r.planeConsistency) == 0
+    assert (r.objectiveFromInitial, r.modelTest, r.modelTestDof, r.modelTestPValue) == \
+        (-1.0, -1.0, 0, -1.0)
     assert isinstance(r.message, str)
     r.message = "abc"
     r.status = 8
@@ -702,8 +752,11 @@ def _read_params(node):
             setattr(p, name, int(node.getNode(name).real()))
     if not node.getNode("weighted").empty():
         p.weighted = bool(int(node.getNode("weighted").real()))
-    if not node.getNode("inlierThreshold").empty():
-        p.inlierThreshold = node.getNode("inlierThreshold").real()
+    for name in ("inlierThreshold", "modelSignificance"):
+        if not node.getNode(name).empty():
+            setattr(p, name, node.getNode(name).real())
+    if not node.getNode("independentIfRejected").empty():
+        p.independentIfRejected = bool(int(node.getNode("independentIfRejected").real()))
     for name in ("bundleObjective", "refinementStart"):
         if not node.getNode(name).empty():
             setattr(p, name, int(node.getNode(name).real()))
@@ -769,7 +822,8 @@ def test_matches_cxx_reference():
             assert_close(r.subspace @ r.subspace.T, exp_S @ exp_S.T, 1e-9, "%s: subspace projector" % name)
         for k, (a, b) in enumerate(zip(r.normalization, _read_mats(rep.getNode("normalization")))):
             assert_close(a, b, 1e-12, "%s: normalization %d" % (name, k))
-        for field in ("objective", "objectiveFromHomographies", "objectiveFromEpipole"):
+        for field in ("objective", "objectiveFromHomographies", "objectiveFromEpipole",
+                      "objectiveFromInitial", "modelTest", "modelTestPValue"):
             if not rep.getNode(field).empty():
                 assert_close(getattr(r, field), rep.getNode(field).real(), 1e-9, "%s: %s" % (name, field))
         for field in ("refinementInitialCost", "refinementCost"):

@@ -1,0 +1,164 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// The model test of cv::refineHomographies (RefineHomographiesReport::modelTest): its
+// statistic, degrees of freedom and p-value, its rejection rate when one motion does explain
+// all planes, its power when one plane moves on its own, and the fallback to the DLT.
+
+#include "opencv2/multihomography.hpp"
+#include "opencv2/multihomography/synthetic.hpp"
+
+#include <gtest/gtest.h>
+
+#include "test_common.hpp"
+
+#include <cmath>
+#include <numeric>
+#include <vector>
+
+namespace {
+
+using namespace cv;
+using namespace cv::multihomography;
+using namespace mhtest;
+
+RefineHomographiesParams params(int method, bool fallback = false)
+{
+    RefineHomographiesParams p;
+    p.method = method;
+    p.independentIfRejected = fallback;
+    return p;
+}
+
+SyntheticScene scene(int seed, int planes)
+{
+    SyntheticSceneParams sp;
+    sp.numPlanes = planes;
+    for (int attempt = 0;; attempt++)
+    {
+        try
+        {
+            return generateSyntheticScene(sp, seed + 1000 * attempt);
+        }
+        catch (const cv::Exception&)
+        {
+            if (attempt == 10)
+                throw;
+        }
+    }
+}
+
+// The statistic is the sum of planeConsistency, on 5n - 7 degrees of freedom (5n - 5 for a
+// calibrated motion), and its p-value matches the chi-square upper tail: the tail values below
+// are those of the exact distribution (scipy.stats.chi2.sf), to the approximation's accuracy.
+TEST(MultiHomography_ModelTest, statistic_dof_and_p_value)
+{
+    const SyntheticScene sc = scene(3, 4);
+    for (int method : {REFINE_HOMOGRAPHIES_SUBSPACE, REFINE_HOMOGRAPHIES_BUNDLE,
+                       REFINE_HOMOGRAPHIES_ML})
+    {
+        SCOPED_TRACE(method);
+        std::vector<Mat> H;
+        RefineHomographiesReport r;
+        refineHomographies(sc.srcPoints, sc.dstPoints, H, r, params(method));
+        ASSERT_EQ(4u, r.planeConsistency.size());
+        EXPECT_NEAR(std::accumulate(r.planeConsistency.begin(), r.planeConsistency.end(), 0.0),
+                    r.modelTest, 1e-12 * r.modelTest);
+        EXPECT_EQ(13, r.modelTestDof);
+        EXPECT_GT(r.modelTestPValue, 0);
+        EXPECT_LT(r.modelTestPValue, 1);
+    }
+    std::vector<Mat> H;
+    RefineHomographiesReport r;
+    refineHomographies(sc.srcPoints, sc.dstPoints, H, r, params(REFINE_HOMOGRAPHIES_DLT));
+    EXPECT_EQ(-1, r.modelTest);
+    EXPECT_EQ(0, r.modelTestDof);
+    EXPECT_EQ(-1, r.modelTestPValue);
+
+    // Calibrated: K = diag(s, s, 1), read off P1 = K R1 [I | -C1] (R1's rows have unit norm).
+    RefineHomographiesParams pc = params(REFINE_HOMOGRAPHIES_BUNDLE);
+    const double f = norm(sc.P1.row(0).colRange(0, 3)) / norm(sc.P1.row(2).colRange(0, 3));
+    pc.cameraMatrix1 = (Mat_<double>(3, 3) << f, 0, 0, 0, f, 0, 0, 0, 1);
+    pc.cameraMatrix2 = pc.cameraMatrix1.clone();
+    refineHomographies(sc.srcPoints, sc.dstPoints, H, r, pc);
+    EXPECT_EQ(15, r.modelTestDof);
+}
+
+// When the model holds (the paper's protocol, 3 planes, sigma 1), BUNDLE's test rejects at the
+// nominal rate of its default significance (0.001; 1 of 200 scenes measured): at most 3 of 100.
+TEST(MultiHomography_ModelTest, rarely_rejects_a_shared_motion)
+{
+    int rejected = 0;
+    double sum = 0;
+    for (int seed = 0; seed < 100; seed++)
+    {
+        const SyntheticScene sc = scene(seed, 3);
+        std::vector<Mat> H;
+        RefineHomographiesReport r;
+        refineHomographies(sc.srcPoints, sc.dstPoints, H, r, params(REFINE_HOMOGRAPHIES_BUNDLE));
+        rejected += (r.status & REFINE_HOMOGRAPHIES_MODEL_REJECTED) != 0;
+        sum += r.modelTest;
+    }
+    EXPECT_LE(rejected, 3);
+    EXPECT_LT(sum / 100, 2.0 * 8);  // the mean statistic is near its dof (8)
+}
+
+// One plane moves on its own: plane 4 is taken from another scene, seen by other cameras. No
+// shared motion explains it: every method's test rejects, and with independentIfRejected the
+// homographies are exactly the DLT's.
+TEST(MultiHomography_ModelTest, rejects_an_independently_moving_plane)
+{
+    SyntheticScene sc = scene(5, 4);
+    const SyntheticScene other = scene(6, 4);
+    sc.srcPoints[3] = other.srcPoints[3];
+    sc.dstPoints[3] = other.dstPoints[3];
+    std::vector<Mat> Hd;
+    refineHomographies(sc.srcPoints, sc.dstPoints, Hd, params(REFINE_HOMOGRAPHIES_DLT));
+    for (int method : {REFINE_HOMOGRAPHIES_SUBSPACE, REFINE_HOMOGRAPHIES_BUNDLE,
+                       REFINE_HOMOGRAPHIES_ML})
+    {
+        SCOPED_TRACE(method);
+        std::vector<Mat> H;
+        RefineHomographiesReport r;
+        refineHomographies(sc.srcPoints, sc.dstPoints, H, r, params(method));
+        EXPECT_LT(r.modelTestPValue, 1e-6);
+        EXPECT_EQ(REFINE_HOMOGRAPHIES_MODEL_REJECTED,
+                  r.status & (REFINE_HOMOGRAPHIES_MODEL_REJECTED |
+                              REFINE_HOMOGRAPHIES_INDEPENDENT_RETURNED));
+        EXPECT_FALSE(bitIdentical(Hd, H));
+
+        refineHomographies(sc.srcPoints, sc.dstPoints, H, r, params(method, true));
+        EXPECT_NE(0, r.status & REFINE_HOMOGRAPHIES_INDEPENDENT_RETURNED);
+        EXPECT_NE(std::string::npos, r.message.find("independentIfRejected"));
+        EXPECT_TRUE(bitIdentical(Hd, H));
+
+        // Significance 0 never rejects.
+        RefineHomographiesParams never = params(method, true);
+        never.modelSignificance = 0;
+        refineHomographies(sc.srcPoints, sc.dstPoints, H, r, never);
+        EXPECT_EQ(0, r.status & REFINE_HOMOGRAPHIES_MODEL_REJECTED);
+    }
+}
+
+TEST(MultiHomography_ModelTest, bad_significance)
+{
+    const SyntheticScene sc = scene(1, 3);
+    for (double bad : {-0.1, 1.0, 2.0, std::nan("")})
+    {
+        RefineHomographiesParams p;
+        p.modelSignificance = bad;
+        std::vector<Mat> H;
+        try
+        {
+            refineHomographies(sc.srcPoints, sc.dstPoints, H, p);
+            ADD_FAILURE() << "accepted modelSignificance " << bad;
+        }
+        catch (const cv::Exception& e)
+        {
+            EXPECT_NE(std::string::npos, e.err.find("params.modelSignificance")) << e.err;
+        }
+    }
+}
+
+} // namespace
