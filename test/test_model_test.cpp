@@ -2,8 +2,8 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
-// The model test of cv::refineHomographies (RefineHomographiesReport::modelTest): its
-// statistic, degrees of freedom and p-value, its rejection rate when one motion does explain
+// The model test of cv::refineHomographies (RefineHomographiesReport::modelTest, BUNDLE and ML):
+// its statistic, degrees of freedom and p-value, its rejection rate when one motion does explain
 // all planes, its power when one plane moves on its own, and the fallback to the DLT.
 
 #include "opencv2/multihomography.hpp"
@@ -50,13 +50,11 @@ SyntheticScene scene(int seed, int planes)
 }
 
 // The statistic is the sum of planeConsistency, on 5n - 7 degrees of freedom (5n - 5 for a
-// calibrated motion), and its p-value matches the chi-square upper tail: the tail values below
-// are those of the exact distribution (scipy.stats.chi2.sf), to the approximation's accuracy.
+// calibrated motion), with a p-value in (0, 1); the other methods leave the fields empty.
 TEST(MultiHomography_ModelTest, statistic_dof_and_p_value)
 {
     const SyntheticScene sc = scene(3, 4);
-    for (int method : {REFINE_HOMOGRAPHIES_SUBSPACE, REFINE_HOMOGRAPHIES_BUNDLE,
-                       REFINE_HOMOGRAPHIES_ML})
+    for (int method : {REFINE_HOMOGRAPHIES_BUNDLE, REFINE_HOMOGRAPHIES_ML})
     {
         SCOPED_TRACE(method);
         std::vector<Mat> H;
@@ -71,10 +69,17 @@ TEST(MultiHomography_ModelTest, statistic_dof_and_p_value)
     }
     std::vector<Mat> H;
     RefineHomographiesReport r;
-    refineHomographies(sc.srcPoints, sc.dstPoints, H, r, params(REFINE_HOMOGRAPHIES_DLT));
-    EXPECT_EQ(-1, r.modelTest);
-    EXPECT_EQ(0, r.modelTestDof);
-    EXPECT_EQ(-1, r.modelTestPValue);
+    for (int method : {REFINE_HOMOGRAPHIES_DLT, REFINE_HOMOGRAPHIES_SUBSPACE})
+    {
+        RefineHomographiesParams p = params(method, true);
+        p.modelSignificance = 0.999;  // would reject anything
+        refineHomographies(sc.srcPoints, sc.dstPoints, H, r, p);
+        EXPECT_EQ(-1, r.modelTest);
+        EXPECT_EQ(0, r.modelTestDof);
+        EXPECT_EQ(-1, r.modelTestPValue);
+        EXPECT_EQ(0, r.status & (REFINE_HOMOGRAPHIES_MODEL_REJECTED |
+                                 REFINE_HOMOGRAPHIES_INDEPENDENT_RETURNED));
+    }
 
     // Calibrated: K = diag(s, s, 1), read off P1 = K R1 [I | -C1] (R1's rows have unit norm).
     RefineHomographiesParams pc = params(REFINE_HOMOGRAPHIES_BUNDLE);
@@ -105,7 +110,7 @@ TEST(MultiHomography_ModelTest, rarely_rejects_a_shared_motion)
 }
 
 // One plane moves on its own: plane 4 is taken from another scene, seen by other cameras. No
-// shared motion explains it: every method's test rejects, and with independentIfRejected the
+// shared motion explains it: BUNDLE's and ML's tests reject, and with independentIfRejected the
 // homographies are exactly the DLT's.
 TEST(MultiHomography_ModelTest, rejects_an_independently_moving_plane)
 {
@@ -115,8 +120,7 @@ TEST(MultiHomography_ModelTest, rejects_an_independently_moving_plane)
     sc.dstPoints[3] = other.dstPoints[3];
     std::vector<Mat> Hd;
     refineHomographies(sc.srcPoints, sc.dstPoints, Hd, params(REFINE_HOMOGRAPHIES_DLT));
-    for (int method : {REFINE_HOMOGRAPHIES_SUBSPACE, REFINE_HOMOGRAPHIES_BUNDLE,
-                       REFINE_HOMOGRAPHIES_ML})
+    for (int method : {REFINE_HOMOGRAPHIES_BUNDLE, REFINE_HOMOGRAPHIES_ML})
     {
         SCOPED_TRACE(method);
         std::vector<Mat> H;

@@ -15,10 +15,11 @@
 //   accuracy_table [--scenes=100] [--sigmas=1,2.5] [--ratios=1,5] [--planes=3]
 //                  [--merton=samples/data/merton1/merton1.yml --noisy-plane=5]
 //                  [--csv=errors.csv] [--plot=prefix] [--progress]
-//                  [--convergence | --convergence-only]
-// --plot writes <prefix>_planes12.png, <prefix>_plane3.png (means, as the paper) and the same
+//                  [--convergence | --convergence-only] [--model-test]
+// --plot writes <prefix>_others.png, <prefix>_noisy.png (means, as the paper) and the same
 // with _median. --convergence adds the study of Sect. 5.1.3: how often each initialization of
-// (8), and both together, reach the minimum reached from the true translation.
+// (8), and both together, reach the minimum reached from the true translation. --model-test adds
+// how often the model test rejects these scenes (where one motion does hold).
 // The paper's full grid: --sigmas=0.5,1,1.5,2,2.5 --ratios=1,2,3,4,5.
 
 #include <opencv2/calib3d.hpp>
@@ -164,7 +165,7 @@ Protocol mertonProtocol(const String& file, int noisy)
         clean.homographies.push_back(H);
     }
     Protocol p;
-    p.name = cv::format("Merton College I, %d planes, plane %d noisier", n, noisy + 1);
+    p.name = cv::format("Merton College I, %d planes purified", n);
     p.planes = n;
     p.noisy = noisy;
     p.scene = [clean, noisy](double sigma, double ratio, int seed) {
@@ -189,7 +190,7 @@ Protocol mertonProtocol(const String& file, int noisy)
 
 // Sect. 5.1.3: objective (8) from each initialization against its minimum reached from the true
 // translation (REFINE_HOMOGRAPHIES_INIT_INITIAL), which stands for the global minimum; a start
-// "misses" when it ends more than `kTolerance` (relative) above the lowest of the three.
+// "misses" when it ends more than `tolerance` (relative) above the lowest of the three.
 struct Convergence
 {
     int trials = 0, missHomographies = 0, missEpipole = 0, missBoth = 0, missTruth = 0;
@@ -203,9 +204,8 @@ struct Convergence
     }
 };
 
-const double kTolerance = 1e-6;
-
-void countConvergence(const multihomography::SyntheticScene& sc, Convergence& c)
+void countConvergence(const multihomography::SyntheticScene& sc, double tolerance,
+                      Convergence& c)
 {
     RefineHomographiesParams p;
     p.method = REFINE_HOMOGRAPHIES_SUBSPACE;
@@ -217,12 +217,50 @@ void countConvergence(const multihomography::SyntheticScene& sc, Convergence& c)
     refineHomographies(sc.srcPoints, sc.dstPoints, H, r, p, masks, sc.homographies);
     const double fh = r.objectiveFromHomographies, fe = r.objectiveFromEpipole;
     const double best = std::min(std::min(fh, fe), r.objectiveFromInitial);
-    const auto misses = [best](double f) { return f > best + kTolerance * std::max(best, 1.0); };
+    const auto misses = [best, tolerance](double f) {
+        return f > best + tolerance * std::max(best, 1.0);
+    };
     c.trials++;
     c.missHomographies += misses(fh);
     c.missEpipole += misses(fe);
     c.missBoth += misses(std::min(fh, fe));
     c.missTruth += misses(r.objectiveFromInitial);
+}
+
+// The model test (RefineHomographiesReport::modelTest) on scenes where the model holds: how
+// often BUNDLE's and ML's tests reject at `significance`, and in how many of the rejected
+// and of the accepted scenes the joint estimate is worse than the DLT (mean error index (20)
+// over the planes).
+struct ModelTestCount
+{
+    int scenes = 0, rejected = 0, rejectedWorse = 0, acceptedWorse = 0;
+};
+
+double meanErrorIndex(const std::vector<Mat>& H, const multihomography::SyntheticScene& sc)
+{
+    double sum = 0;
+    for (size_t k = 0; k < H.size(); k++)
+        sum += multihomography::homographyErrorIndex(H[k], sc.cleanSrc[k], sc.cleanDst[k]);
+    return sum / H.size();
+}
+
+void countModelTest(const multihomography::SyntheticScene& sc, int method, double significance,
+                    ModelTestCount& c)
+{
+    RefineHomographiesParams p;
+    p.method = REFINE_HOMOGRAPHIES_DLT;
+    std::vector<Mat> Hd, H;
+    refineHomographies(sc.srcPoints, sc.dstPoints, Hd, p);
+    p.method = method;
+    p.modelSignificance = significance;
+    RefineHomographiesReport r;
+    refineHomographies(sc.srcPoints, sc.dstPoints, H, r, p, noArray(), noArray());
+    const bool worse = meanErrorIndex(H, sc) > meanErrorIndex(Hd, sc);
+    const bool rejected = (r.status & REFINE_HOMOGRAPHIES_MODEL_REJECTED) != 0;
+    c.scenes++;
+    c.rejected += rejected;
+    c.rejectedWorse += rejected && worse;
+    c.acceptedWorse += !rejected && worse;
 }
 
 // The homographies of one variant on one scene; the ground-truth start keeps every point.
@@ -327,8 +365,11 @@ int main(int argc, char** argv)
                              "{noisy-plane|5|with --merton: the noisier plane (1-based)}"
                              "{convergence||also the study of Sect. 5.1.3}"
                              "{convergence-only||only the study of Sect. 5.1.3}"
+                             "{model-test||also the model test's rejections, at 0.001}"
+                             "{tolerance|1e-6|Sect. 5.1.3: relative excess over the lowest "
+                             "minimum that counts as a miss}"
                              "{csv||write every error to this CSV file}"
-                             "{plot||draw <plot>_planes12[_median].png, <plot>_plane3[...].png}"
+                             "{plot||draw <plot>_others[_median].png, <plot>_noisy[_median].png}"
                              "{progress||print the progress to stderr}{help h||}");
     if (parser.has("help"))
     {
@@ -342,7 +383,10 @@ int main(int argc, char** argv)
     const String mertonFile = parser.get<String>("merton");
     const int noisyPlane = parser.get<int>("noisy-plane");
     const bool progress = parser.has("progress"), only = parser.has("convergence-only");
+    // --convergence-only skips the variants (the model test still runs if asked).
     const bool convergence = only || parser.has("convergence");
+    const double tolerance = parser.get<double>("tolerance");
+    const bool modelTest = parser.has("model-test");
     if (!parser.check() || scenes < 1 || planes < 3)
     {
         parser.printErrors();
@@ -428,6 +472,34 @@ int main(int argc, char** argv)
             std::printf("\n");
             std::fflush(stdout);
         }
+    if (modelTest)
+    {
+        std::printf("Model test at significance 0.001 (scenes where one motion does hold): "
+                    "rejected scenes, and scenes where the joint estimate's mean error index "
+                    "(20) is worse than the DLT's among the rejected / accepted ones\n\n"
+                    "| sigma | r | method | scenes | rejected | worse, rejected | "
+                    "worse, accepted |\n|---|---|---|---|---|---|---|\n");
+        for (double sigma : sigmas)
+            for (double ratio : ratios)
+                for (int method : {REFINE_HOMOGRAPHIES_BUNDLE, REFINE_HOMOGRAPHIES_ML})
+                {
+                    ModelTestCount c;
+                    for (int seed = 0; seed < scenes; seed++)
+                    {
+                        try
+                        {
+                            countModelTest(proto.scene(sigma, ratio, seed), method, 1e-3, c);
+                        }
+                        catch (const cv::Exception&)
+                        {
+                        }
+                    }
+                    std::printf("| %.1f | %g | %s | %d | %d | %d | %d |\n", sigma, ratio,
+                                method == REFINE_HOMOGRAPHIES_BUNDLE ? "BUNDLE" : "ML",
+                                c.scenes, c.rejected, c.rejectedWorse, c.acceptedWorse);
+                }
+        std::printf("\n");
+    }
     if (convergence)
     {
         // Sect. 5.1.3, over the same scenes.
@@ -435,7 +507,7 @@ int main(int argc, char** argv)
                     "above the lowest minimum found (relative tolerance %g), the minimum from "
                     "the true t included\n\n| sigma | r | trials | from M (INIT_HOMOGRAPHIES) "
                     "| from the epipole | both (INIT_BOTH) | from the true t |\n"
-                    "|---|---|---|---|---|---|---|\n", kTolerance);
+                    "|---|---|---|---|---|---|---|\n", tolerance);
         Convergence total;
         for (double sigma : sigmas)
             for (double ratio : ratios)
@@ -445,7 +517,7 @@ int main(int argc, char** argv)
                 {
                     try
                     {
-                        countConvergence(proto.scene(sigma, ratio, seed), c);
+                        countConvergence(proto.scene(sigma, ratio, seed), tolerance, c);
                     }
                     catch (const cv::Exception&)
                     {
@@ -472,7 +544,7 @@ int main(int argc, char** argv)
                     m[kv.first] = {kv.second[which]};
                 for (const auto& kv : medians)
                     md[kv.first] = {kv.second[which]};
-                drawFigure(plotPrefix + (which ? "_plane3" : "_planes12") +
+                drawFigure(plotPrefix + (which ? "_noisy" : "_others") +
                                (useMedian ? "_median.png" : ".png"),
                            cv::format("%s: %s, %s error index (20) against r",
                                       proto.name.c_str(),

@@ -597,6 +597,33 @@ void printSummary(const std::vector<SceneResult>& results, const std::vector<Est
     }
 }
 
+//! The model test of BA-pro-0 (BUNDLE, fitted on all inliers) beside BA-pro-0's gain over DLT:
+//! does the test flag the scenes where the joint estimate predicts held-out points worse?
+void printModelTests(const std::vector<SceneResult>& results, const std::vector<Estimator>& est)
+{
+    const size_t bundle = std::find_if(est.begin(), est.end(), [](const Estimator& e) {
+                              return e.name == kPictured[2];
+                          }) - est.begin();
+    std::cout << "\n## Model test\n\nBA-pro-0 fitted on all inliers: T = sum of planeConsistency "
+                 "against chi^2(5n - 7) (RefineHomographiesReport::modelTest), and BA-pro-0's gain "
+                 "over DLT from the summary\n\n| scene | T | dof | p | rejected at 0.001 | "
+                 "at 0.01 | BA-pro-0 gain |\n|---|---:|---:|---:|---|---|---:|\n";
+    for (const SceneResult& r : results)
+    {
+        if (!r.evaluated() || r.full.size() < 3 || !r.full[2].failure.empty())
+            continue;
+        const cv::RefineHomographiesReport& rep = r.full[2].report;
+        std::string gain = "-";
+        if (bundle < est.size() && r.ok(0) && r.ok(bundle))
+            gain = cv::format("%+.1f%%", gainPercent(r.errors[0].pooled,
+                                                      r.errors[bundle].pooled));
+        std::cout << cv::format("| %s | %.1f | %d | %.2g | %s | %s | %s |\n", r.name.c_str(),
+                                rep.modelTest, rep.modelTestDof, rep.modelTestPValue,
+                                rep.modelTestPValue < 0.001 ? "yes" : "no",
+                                rep.modelTestPValue < 0.01 ? "yes" : "no", gain.c_str());
+    }
+}
+
 void writeCsv(std::ostream& csv, const std::vector<SceneResult>& results,
               const std::vector<Estimator>& est)
 {
@@ -792,6 +819,7 @@ int main(int argc, char** argv)
         }
         progress.finish();
         printSummary(results, est);
+        printModelTests(results, est);
         if (csv.is_open())
             writeCsv(csv, results, est);
         const double seconds =

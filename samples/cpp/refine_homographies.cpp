@@ -96,16 +96,22 @@ Fits fitBoth(const Planes& p, const cv::RefineHomographiesParams& joint)
     return f;
 }
 
-void printReport(const cv::RefineHomographiesReport& r, size_t planes)
+void printReport(const cv::RefineHomographiesReport& r, const cv::RefineHomographiesParams& p)
 {
     const char* init = r.initialization == cv::REFINE_HOMOGRAPHIES_INIT_HOMOGRAPHIES
                            ? "from the homographies"
                            : (r.initialization == cv::REFINE_HOMOGRAPHIES_INIT_EPIPOLE
                                   ? "from the epipole" : "none");
     std::cout << "joint refinement on all points: " << (r.message.empty() ? "ok" : r.message)
-              << cv::format(" (status %d; objective (8) = %.4g, about chi-square with 5n - 7 = "
-                            "%d dof if the model holds; %d iterations; initialization %s)\n",
-                            r.status, r.objective, 5 * int(planes) - 7, r.iterations, init);
+              << cv::format(" (status %d; objective (8) = %.4g after %d iterations, "
+                            "initialization %s)\n", r.status, r.objective, r.iterations, init);
+    if (r.modelTestDof > 0)
+        std::cout << cv::format("model test: T = %.1f on %d dof, p = %.2g: one shared motion %s "
+                                "at significance %g\n", r.modelTest, r.modelTestDof,
+                                r.modelTestPValue,
+                                (r.status & cv::REFINE_HOMOGRAPHIES_MODEL_REJECTED) ? "REJECTED"
+                                                                                   : "accepted",
+                                p.modelSignificance);
     if (r.refinementCost >= 0)
         std::cout << cv::format("refinement (BUNDLE/ML): objective %.6g -> %.6g in %d "
                                 "iterations\n", r.refinementInitialCost, r.refinementCost,
@@ -201,7 +207,7 @@ void runMerton(const fs::path& data, const fs::path& out,
                  "corners (index (20) of Chen & Suter 2009)\n";
     const Fits fit = fitBoth(p, joint);
     printComparison(compareToTruth(p, trueH, fit), "points");
-    printReport(fit.report, p.size());
+    printReport(fit.report, joint);
     const Planes none;
     writePicture(out / "refine_merton1_planes.png",
                  drawPlanes(views.img2, p, none, none, "merton1: view 2, corners by plane"));
@@ -227,7 +233,7 @@ void runAdelaide(const fs::path& data, const std::string& scene, const fs::path&
     printComparison(crossValidateBoth(p, folds, seed, joint), "inliers");
 
     const Fits fit = fitBoth(p, joint);
-    printReport(fit.report, p.size());
+    printReport(fit.report, joint);
     writePicture(out / ("refine_" + scene + "_planes.png"),
                  drawPlanes(views.img2, p, rejected, outliers,
                             scene + ": image 2; discs = inliers, x = dropped by RANSAC, "

@@ -746,15 +746,17 @@ Estimates estimateByRefinement(const std::vector<PlanePoints>& pixelPlanes,
 }
 
 // The model test (RefineHomographiesReport::modelTest) from the planes' consistencies; true when
-// it rejects the shared motion.
+// it rejects the shared motion. Only for BUNDLE and ML: the statistic is a likelihood ratio when
+// the joint homographies minimize the Sampson error under the model, which they nearly do;
+// SUBSPACE's do not (its statistic runs high on data that satisfy the model), and it protects
+// its planes one by one instead (INCONSISTENT_PLANE).
 bool testModel(const RefineHomographiesParams& params, RefineHomographiesReport& report)
 {
     const int n = (int)report.planeConsistency.size();
-    if (params.method == REFINE_HOMOGRAPHIES_DLT || params.method == REFINE_HOMOGRAPHIES_RANK4 ||
-        n < 2 || (report.status & REFINE_HOMOGRAPHIES_SINGLE_HOMOGRAPHY))
+    if ((params.method != REFINE_HOMOGRAPHIES_BUNDLE && params.method != REFINE_HOMOGRAPHIES_ML) ||
+        n < 2)
         return false;
-    const bool calibrated = params.method != REFINE_HOMOGRAPHIES_SUBSPACE &&
-                            !params.cameraMatrix1.empty();
+    const bool calibrated = !params.cameraMatrix1.empty();
     report.modelTest = 0;
     for (double c : report.planeConsistency)
         report.modelTest += c;

@@ -40,8 +40,9 @@ struct TranslationEstimate
 };
 
 /** t from >= 3 homographies (Sect. 3.2.1): M (4) and its C_M (Appendix E), the null space of
-the C_M-weighted rank-3 approximation of M (Appendix E, bilinear approach), S (5) and its left
-null vector (Appendix C). With `weighted` false, the plain SVD null space of M is used. */
+the C_M-weighted rank-3 approximation of M (Appendix E's objective, minimized on the Grassmann
+manifold as Manton et al.: weighted_low_rank.hpp), S (5) and its left null vector (Appendix C).
+With `weighted` false, the plain SVD null space of M is used. */
 TranslationEstimate translationFromHomographies(const std::vector<Vector9d>& h,
                                                 const std::vector<Matrix9d>& covariances,
                                                 bool weighted);

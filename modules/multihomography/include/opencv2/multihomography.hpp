@@ -82,8 +82,8 @@ enum RefineHomographiesStart
     REFINE_HOMOGRAPHIES_START_SUBSPACE = 0,
     //! From the independent normalized DLT homographies (BA-DLT).
     REFINE_HOMOGRAPHIES_START_DLT = 1,
-    //! From the caller's `initialHomographies` of refineHomographiesWithReport (e.g. RANSAC
-    //! results or, in experiments, the ground truth: BA-GT).
+    //! From the caller's `initialHomographies` (the report overload of refineHomographies; e.g.
+    //! RANSAC results or, in experiments, the ground truth: BA-GT).
     REFINE_HOMOGRAPHIES_START_INITIAL = 2
 };
 
@@ -124,7 +124,8 @@ enum RefineHomographiesStatus
     //! clear the flag).
     REFINE_HOMOGRAPHIES_SINGLE_HOMOGRAPHY = 1,
     //! The translation from the homographies was ill-conditioned (e.g. nearly parallel planes):
-    //! the rank-3 structure of \f$M\f$ was not found and the epipole initialization was used.
+    //! the rank-3 structure of \f$M\f$ was not found. That start still competes with the
+    //! epipole's (when REFINE_HOMOGRAPHIES_INIT_EPIPOLE is set); the lower objective (8) wins.
     REFINE_HOMOGRAPHIES_ILL_CONDITIONED_M = 2,
     //! The fundamental matrix could not be estimated (fewer than 8 points, or degenerate).
     REFINE_HOMOGRAPHIES_NO_EPIPOLE = 4,
@@ -226,8 +227,10 @@ struct CV_EXPORTS_W_SIMPLE RefineHomographiesReport
     //! The 3x3 CV_64F normalizations (T of view 1, then T' of view 2) in which `subspace` lives:
     //! \f$\tilde{\mathcal{H}} = T' \mathcal{H} T^{-1}\f$.
     CV_PROP_RW std::vector<Mat> normalization;
-    //! Objective (8) at the solution (covariance-weighted, so about chi-square distributed with
-    //! \f$5n - 7\f$ degrees of freedom when the model holds); 0 for DLT and RANK4.
+    //! Objective (8) at the solution, covariance-weighted (about chi-square with \f$5n - 7\f$
+    //! degrees of freedom when the model holds, but computed with the inflated covariances when
+    //! planes were reweighted: test the model with `modelTest` instead); 0 for DLT and RANK4.
+    //! This and the next four fields come from the last reweighting round.
     CV_PROP_RW double objective;
     //! Iterations of the solver of (8) for the winning initialization.
     CV_PROP_RW int iterations;
@@ -277,8 +280,11 @@ struct CV_EXPORTS_W_SIMPLE RefineHomographiesReport
     //! (\f$3n + 5\f$ calibrated) against \f$8n\f$ for independent homographies, so \f$T\f$
     //! is about \f$\chi^2\f$ with `modelTestDof` \f$= 5n - 7\f$ (\f$5n - 5\f$) degrees of
     //! freedom when the model holds (a likelihood-ratio test of the nested models).
-    //! `modelTestPValue` is \f$P(\chi^2 > T)\f$ (Wilson-Hilferty approximation). -1, 0, -1 for
-    //! DLT, RANK4 and when one homography explains all planes.
+    //! `modelTestPValue` is \f$P(\chi^2 > T)\f$ (Wilson-Hilferty approximation). Computed by
+    //! BUNDLE and ML only, whose homographies nearly minimize the Sampson error under the model
+    //! (the statistic is then a likelihood ratio); -1, 0, -1 for the other methods. SUBSPACE
+    //! instead gives each plane that does not fit the motion its own DLT
+    //! (REFINE_HOMOGRAPHIES_INCONSISTENT_PLANE).
     CV_PROP_RW double modelTest;
     CV_PROP_RW int modelTestDof;
     CV_PROP_RW double modelTestPValue;

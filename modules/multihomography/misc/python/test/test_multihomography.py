@@ -255,7 +255,7 @@ def test_model_test_and_fallback():
 
 
 def test_init_initial_needs_initial_homographies():
-    sc = cv.multihomography.generateSyntheticScene(cv.multihomography.SyntheticSceneParams(), 1)
+    sc = cv.multihomography.generateSyntheticScene(cv.multihomography.SyntheticSceneParams(), 5)
     p = cv.RefineHomographiesParams()
     p.initialization = cv.REFINE_HOMOGRAPHIES_INIT_BOTH | cv.REFINE_HOMOGRAPHIES_INIT_INITIAL
     with pytest.raises(cv.error, match="initialHomographies"):
@@ -263,6 +263,7 @@ def test_init_initial_needs_initial_homographies():
     masks = [np.ones((len(s), 1), np.uint8) for s in sc.srcPoints]
     _, _, r = cv.refineHomographiesWithReport(sc.srcPoints, sc.dstPoints, params=p, masks=masks,
                                               initialHomographies=sc.homographies)
+    assert not r.status & cv.REFINE_HOMOGRAPHIES_SINGLE_HOMOGRAPHY, r.message
     assert r.objectiveFromInitial >= 0
     assert r.objective == min(r.objectiveFromHomographies, r.objectiveFromEpipole,
                               r.objectiveFromInitial)
