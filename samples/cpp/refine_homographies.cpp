@@ -33,7 +33,9 @@ const char* const kKeys =
     "{folds          | 5    | folds of the hold-out evaluation on the AdelaideRMF scene }"
     "{seed           | 1    | seed of the shuffle that makes the folds }"
     "{method         | subspace | the joint estimator: subspace (the paper's), bundle (it, then "
-    "bundle adjustment (18)) or ml (then the maximum-likelihood Gold Standard) }";
+    "bundle adjustment (18)) or ml (then the maximum-likelihood Gold Standard) }"
+    "{independent-if-rejected | | bundle, ml: independent DLT homographies when the model test "
+    "rejects one shared motion (RefineHomographiesParams::independentIfRejected) }";
 
 // ---------------------------------------------------------------------------------------------
 // Errors
@@ -259,6 +261,7 @@ int main(int argc, char** argv)
     const int folds = parser.get<int>("folds");
     const uint64_t seed = uint64_t(parser.get<int>("seed"));
     const std::string method = parser.get<std::string>("method");
+    const bool fallback = parser.has("independent-if-rejected");
     if (!parser.check())
     {
         parser.printErrors();
@@ -275,6 +278,7 @@ int main(int argc, char** argv)
             joint.method = cv::REFINE_HOMOGRAPHIES_ML;
         else if (method != "subspace")
             throw std::runtime_error("--method must be subspace, bundle or ml, got " + method);
+        joint.independentIfRejected = fallback;
         const fs::path data = dataArg.empty() ? findDataFolder(argv[0]) : fs::path(dataArg);
         if (!isDataFolder(data))
             throw std::runtime_error(data.string() + " is not the samples/data folder (no "
@@ -286,7 +290,8 @@ int main(int argc, char** argv)
         std::cout << "data: " << data.string() << "\nAdelaideRMF scene: " << scene
                   << (sceneArg.empty() ? " (default: the first one alphabetically with at least "
                                          "3 labelled planes)\n" : "\n");
-        std::cout << "joint estimator: " << method << "\n";
+        std::cout << "joint estimator: " << method
+                  << (fallback ? " (independent DLT when the model test rejects)" : "") << "\n";
         runMerton(data, out, joint);
         runAdelaide(data, scene, out, joint, folds, seed);
     }

@@ -628,12 +628,18 @@ std::vector<MotionModel> refinementStarts(const std::vector<PlanePoints>& pixelP
         h[i] = e.h;
         cov[i] = e.covariance;
     }
+    // The caller's homographies: t from their M (exact for the truth). The DLT: t from the
+    // covariance-weighted M and from the epipole, both refined (nearly parallel planes make M
+    // unreliable, and a start from it alone then often ends in a poor minimum).
+    const bool fromDlt = params.refinementStart == REFINE_HOMOGRAPHIES_START_DLT;
     Eigen::Vector3d t;
     if (n >= 3)
-        t = translationFromHomographies(h, cov, false).t;
-    else if (!epipoleFromFundamental(concatenatePlanes(js.planes), t))
+        starts.push_back(motionFromCore(
+            initialModel(h, translationFromHomographies(h, cov, fromDlt).t)));
+    if ((n < 3 || fromDlt) && epipoleFromFundamental(concatenatePlanes(js.planes), t))
+        starts.push_back(motionFromCore(initialModel(h, t)));
+    if (starts.empty())
         CV_Error(Error::StsBadArg, kNoEpipoleForTwoPlanes);
-    starts.push_back(motionFromCore(initialModel(h, t)));
     return starts;
 }
 

@@ -80,7 +80,9 @@ enum RefineHomographiesStart
 {
     //! From the SUBSPACE estimate (the paper's BA-pro; the default).
     REFINE_HOMOGRAPHIES_START_SUBSPACE = 0,
-    //! From the independent normalized DLT homographies (BA-DLT).
+    //! From the independent normalized DLT homographies (BA-DLT): the motion closest to them
+    //! for t from their covariance-weighted \f$M\f$ and for t the epipole, both refined, the
+    //! lower objective kept.
     REFINE_HOMOGRAPHIES_START_DLT = 1,
     //! From the caller's `initialHomographies` (the report overload of refineHomographies; e.g.
     //! RANSAC results or, in experiments, the ground truth: BA-GT).
