@@ -52,6 +52,8 @@ import time
 import numpy as np
 import cv2 as cv
 
+import sample_data  # samples/python/sample_data.py, next to this file
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 SCENES = ["barrsmith", "bonhall", "bonython", "elderhalla", "elderhallb", "hartley", "ladysymon",
           "library", "napiera", "napierb", "neem", "nese", "oldclassicswing", "physics", "sene",
@@ -89,15 +91,7 @@ def fmt_p(p):
 # ----------------------------------------------------------------------------- data
 
 def load_adelaide(data, scene):
-    path = os.path.join(data, "adelaidermf", scene + ".yml")
-    fs = cv.FileStorage(path, cv.FILE_STORAGE_READ)
-    if not fs.isOpened():
-        sys.exit("error: cannot read %s" % path)
-    src, dst = fs.getNode("src").mat(), fs.getNode("dst").mat()
-    labels = fs.getNode("labels").mat().ravel()
-    image = cv.imread(os.path.join(data, "adelaidermf", fs.getNode("image1").string()))
-    if image is None:
-        sys.exit("error: cannot read the image of %s" % scene)
+    src, dst, labels, image = sample_data.load_adelaide(data, scene, "image1")
     return src, dst, labels, image.shape[:2]
 
 

@@ -14,23 +14,13 @@ Prints the per-plane errors and writes a picture of the planes with their held-o
 
 import argparse
 import os
-import sys
 
 import numpy as np
 import cv2 as cv
 
+import sample_data  # samples/python/sample_data.py, next to this file
+
 HERE = os.path.dirname(os.path.abspath(__file__))
-
-
-def load_scene(data, scene):
-    path = os.path.join(data, "adelaidermf", scene + ".yml")
-    fs = cv.FileStorage(path, cv.FILE_STORAGE_READ)
-    if not fs.isOpened():
-        sys.exit("error: cannot read %s" % path)
-    src, dst = fs.getNode("src").mat(), fs.getNode("dst").mat()
-    labels = fs.getNode("labels").mat().ravel()
-    image = cv.imread(os.path.join(data, "adelaidermf", fs.getNode("image2").string()))
-    return src, dst, labels, image
 
 
 def transfer_errors(H, src, dst):
@@ -86,7 +76,7 @@ def main():
     ap.add_argument("--out", default="refine_homographies_python.png")
     args = ap.parse_args()
 
-    src_all, dst_all, labels, image = load_scene(args.data, args.scene)
+    src_all, dst_all, labels, image = sample_data.load_adelaide(args.data, args.scene)
     src, dst = [], []
     for k in range(1, int(labels.max()) + 1):
         s, d = src_all[labels == k], dst_all[labels == k]
