@@ -46,7 +46,6 @@ College I from the Visual Geometry Group, University of Oxford.
 import argparse
 import math
 import os
-import sys
 import time
 
 import numpy as np
