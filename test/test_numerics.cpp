@@ -11,6 +11,7 @@
 #include <opencv2/core/eigen.hpp>
 
 #include "core_objective.hpp"
+#include "degeneracy.hpp"
 #include "dlt.hpp"
 #include "normalization.hpp"
 #include "translation.hpp"
@@ -430,6 +431,27 @@ TEST(MultiHomography_Numerics, lm_and_alternation_reach_the_same_objective)
                 lmLower);
     EXPECT_GE(same + lmLower, trials);
     EXPECT_GE(same, trials * 8 / 10);
+}
+
+// The chi-square upper tail of the model test against the quantiles of the exact distribution
+// (standard tables, e.g. NIST/SEMATECH e-Handbook 1.3.6.7.4): absolute error below 2e-3 and
+// relative error below 15 % down to p = 0.001, from 3 degrees of freedom on; and the quantile
+// function is its inverse.
+TEST(MultiHomography_Numerics, chi_square_upper_tail_matches_tables)
+{
+    struct Row { double dof, x, p; };
+    const Row rows[] = {{3, 7.815, 0.05},  {3, 11.345, 0.01}, {3, 16.266, 0.001},
+                        {8, 15.507, 0.05}, {8, 20.090, 0.01}, {8, 26.124, 0.001},
+                        {23, 35.172, 0.05}, {23, 41.638, 0.01}, {23, 49.728, 0.001},
+                        {5, 4.351, 0.5}};
+    for (const Row& r : rows)
+    {
+        const double p = chiSquareUpperTail(r.x, r.dof);
+        EXPECT_NEAR(r.p, p, 2e-3) << r.dof << " " << r.x;
+        EXPECT_LT(std::abs(p - r.p) / r.p, 0.15) << r.dof << " " << r.x;
+    }
+    EXPECT_NEAR(0.001, chiSquareUpperTail(chiSquareQuantile(8, 3.09), 8), 1e-5);
+    EXPECT_GT(chiSquareUpperTail(0.0, 8), 0.999);
 }
 
 } // namespace

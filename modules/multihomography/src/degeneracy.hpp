@@ -14,7 +14,8 @@ namespace cv { namespace multihomography { namespace detail {
 double chiSquareQuantile(double dof, double z);
 
 //! Upper tail probability P(X > x) of the chi-square distribution with `dof` degrees of freedom,
-//! by the same Wilson-Hilferty approximation (good to about 1e-3 absolute from 3 dof on).
+//! by the same Wilson-Hilferty approximation: from 3 dof on, absolute error below 2e-3 and
+//! relative error below 15 % down to P = 0.001 (tested against tables).
 double chiSquareUpperTail(double x, double dof);
 
 /** Whether all planes are explained by one homography within the noise (pure rotation, or one
