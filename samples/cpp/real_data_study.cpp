@@ -15,7 +15,8 @@
 //    paper's residual pictures (Figs. 8-15), <scene>_residuals.jpg: image 2 with the planes and
 //    255 - min(255, 2 |I2 - warp(I1, H_i)|) inside every plane for the three, in a 2 x 2 grid.
 // Prints Markdown: a table per scene (planes x variants), a summary (pooled error and gain over
-// DLT per scene), and per variant the scenes where it beats DLT and its mean and median gain.
+// DLT per scene), per variant the scenes where it beats DLT and its mean and median gain, and
+// the model test of BA-pro-0 on every scene (RefineHomographiesReport::modelTest).
 // All scenes and variants take a few seconds.
 //   real_data_study [--data=samples/data] [--scenes=neem,merton1] [--variants=dlt,proposed,ml]
 //                   [--folds=5] [--seed=1] [--ransac-threshold=3] [--csv=FILE]
@@ -49,7 +50,8 @@ const char* const kKeys =
     "{ransac-threshold | 3    | threshold (px) of the findHomography(RANSAC) run on the labelled "
     "points of every plane }"
     "{csv              |      | write every number to this CSV file }"
-    "{images           |      | write the residual picture of every scene into this folder }"
+    "{images           |      | write the residual picture of every scene into this folder "
+    "(created if missing) }"
     "{image-format     | jpg  | jpg (quality 85) or png (compression 9) }"
     "{progress         |      | print the progress to stderr }";
 
@@ -776,8 +778,11 @@ int main(int argc, char** argv)
             throw std::runtime_error(data.string() + " is not the samples/data folder (no "
                                      "adelaidermf/ and merton1/merton1.yml in it)");
         const fs::path images = imagesArg;
-        if (!images.empty() && !fs::is_directory(images))
-            throw std::runtime_error("the image folder " + images.string() + " does not exist");
+        std::error_code ec;
+        if (!images.empty() && !fs::is_directory(images) &&
+            !fs::create_directories(images, ec))
+            throw std::runtime_error("cannot create the image folder " + images.string() + ": " +
+                                     ec.message());
         std::vector<std::string> skipped;
         const std::vector<std::string> scenes = chooseScenes(data, scenesArg, skipped);
         std::ofstream csv;
