@@ -42,18 +42,7 @@ SyntheticScene makeScene(int seed, int numPlanes = 3, double sigma = 1.0, double
     sp.sigma = sigma;
     sp.ratio = ratio;
     sp.noisyPlane = numPlanes >= 3 ? 2 : -1;
-    for (int attempt = 0;; attempt++)
-    {
-        try
-        {
-            return generateSyntheticScene(sp, seed + 1000 * attempt);
-        }
-        catch (const cv::Exception&)
-        {
-            if (attempt == 20)
-                throw;
-        }
-    }
+    return sceneWithRetries(sp, seed);
 }
 
 RefineHomographiesParams paramsFor(int method, int solver = REFINE_HOMOGRAPHIES_SOLVER_LM,

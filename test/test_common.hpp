@@ -8,6 +8,7 @@
 #define MULTIHOMOGRAPHY_TEST_COMMON_HPP
 
 #include <opencv2/core.hpp>
+#include <opencv2/multihomography/synthetic.hpp>
 
 #include <cmath>
 #include <cstring>
@@ -67,6 +68,25 @@ inline double rmsSymmetricTransfer(const std::vector<Mat>& src, const std::vecto
         }
     }
     return std::sqrt(sum / count);
+}
+
+//! generateSyntheticScene(sp, seed + 1000 k) for the first k = 0, 1, ..., 20 whose geometry the
+//! generator accepts (it rejects a few).
+inline multihomography::SyntheticScene sceneWithRetries(
+    const multihomography::SyntheticSceneParams& sp, int seed)
+{
+    for (int attempt = 0;; attempt++)
+    {
+        try
+        {
+            return multihomography::generateSyntheticScene(sp, seed + 1000 * attempt);
+        }
+        catch (const cv::Exception&)
+        {
+            if (attempt == 20)
+                throw;
+        }
+    }
 }
 
 } // namespace mhtest

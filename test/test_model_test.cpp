@@ -35,18 +35,7 @@ SyntheticScene scene(int seed, int planes)
 {
     SyntheticSceneParams sp;
     sp.numPlanes = planes;
-    for (int attempt = 0;; attempt++)
-    {
-        try
-        {
-            return generateSyntheticScene(sp, seed + 1000 * attempt);
-        }
-        catch (const cv::Exception&)
-        {
-            if (attempt == 10)
-                throw;
-        }
-    }
+    return sceneWithRetries(sp, seed);
 }
 
 // The statistic is the sum of planeConsistency, on 5n - 7 degrees of freedom (5n - 5 for a
