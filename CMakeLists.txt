@@ -13,6 +13,23 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(MULTIHOMOGRAPHY_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MULTIHOMOGRAPHY_BUILD_SAMPLES "Build the sample programs" ON)
+# AddressSanitizer + UndefinedBehaviorSanitizer for the library objects, tests and samples
+# (scripts/sanitize.sh builds and runs the suite so).
+option(MH_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
+# libFuzzer target test/fuzz (clang only; implies ASan + UBSan; see test/fuzz/CMakeLists.txt).
+option(MH_FUZZ "Build the libFuzzer target fuzz_refine_homographies" OFF)
+
+if(MH_SANITIZE OR MH_FUZZ)
+    set(MH_SANITIZER_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer
+        -fno-sanitize-recover=undefined)
+    add_compile_options(${MH_SANITIZER_FLAGS})
+    add_link_options(-fsanitize=address,undefined)
+endif()
+if(MH_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+        message(FATAL_ERROR "MH_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+    endif()
+endif()
 
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d features2d)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -31,6 +48,9 @@ target_include_directories(multihomography_objects
 target_link_libraries(multihomography_objects
     PUBLIC ${OpenCV_LIBS} Eigen3::Eigen Ceres::ceres)
 target_compile_options(multihomography_objects PRIVATE -Wall -Wextra)
+if(MH_FUZZ)
+    target_compile_options(multihomography_objects PRIVATE -fsanitize=fuzzer-no-link)
+endif()
 
 add_library(opencv_multihomography SHARED)
 target_link_libraries(opencv_multihomography PUBLIC multihomography_objects)
@@ -41,4 +61,7 @@ if(MULTIHOMOGRAPHY_BUILD_TESTS)
 endif()
 if(MULTIHOMOGRAPHY_BUILD_SAMPLES)
     add_subdirectory(samples)
+endif()
+if(MH_FUZZ)
+    add_subdirectory(test/fuzz)
 endif()

@@ -214,7 +214,8 @@ TEST(MultiHomography_BadInput, non_finite_coordinates)
 TEST(MultiHomography_BadInput, degenerate_point_sets)
 {
     const SyntheticScene sc = scene();
-    const int methods[] = {REFINE_HOMOGRAPHIES_DLT, REFINE_HOMOGRAPHIES_SUBSPACE};
+    const int methods[] = {REFINE_HOMOGRAPHIES_DLT, REFINE_HOMOGRAPHIES_SUBSPACE,
+                           REFINE_HOMOGRAPHIES_BUNDLE, REFINE_HOMOGRAPHIES_ML};
     for (int method : methods)
     {
         SCOPED_TRACE(method);
@@ -514,8 +515,8 @@ std::vector<Mat> undoAffine(const std::vector<Mat>& H, double a, double b)
 
 const char* methodName(int m)
 {
-    return m == REFINE_HOMOGRAPHIES_DLT ? "DLT" : m == REFINE_HOMOGRAPHIES_RANK4 ? "RANK4"
-                                                                                : "SUBSPACE";
+    const char* const names[] = {"DLT", "RANK4", "SUBSPACE", "BUNDLE", "ML"};
+    return m >= 0 && m <= REFINE_HOMOGRAPHIES_ML ? names[m] : "?";
 }
 
 void printOutcome(const char* method, const char* what, const Outcome& o)
@@ -533,7 +534,8 @@ void printOutcome(const char* method, const char* what, const Outcome& o)
 TEST(MultiHomography_BadInput, huge_and_tiny_scales)
 {
     const SyntheticScene sc = scene(3);
-    const int methods[] = {REFINE_HOMOGRAPHIES_DLT, REFINE_HOMOGRAPHIES_SUBSPACE};
+    const int methods[] = {REFINE_HOMOGRAPHIES_DLT, REFINE_HOMOGRAPHIES_SUBSPACE,
+                           REFINE_HOMOGRAPHIES_BUNDLE, REFINE_HOMOGRAPHIES_ML};
     struct Case
     {
         const char* name;
@@ -570,7 +572,8 @@ TEST(MultiHomography_BadInput, huge_offset_and_collapsed_spread)
     // 1e-12 around 1000, below the resolution of double there (1.1e-13): the points collapse onto
     // a few grid values. Observed: no exception, finite homographies.
     const SyntheticScene sc = scene(3);
-    const int methods[] = {REFINE_HOMOGRAPHIES_DLT, REFINE_HOMOGRAPHIES_SUBSPACE};
+    const int methods[] = {REFINE_HOMOGRAPHIES_DLT, REFINE_HOMOGRAPHIES_SUBSPACE,
+                           REFINE_HOMOGRAPHIES_BUNDLE, REFINE_HOMOGRAPHIES_ML};
     struct Case
     {
         const char* name;
@@ -597,7 +600,8 @@ TEST(MultiHomography_BadInput, exactly_four_points)
     for (int n : planeCounts)
     {
         const SyntheticScene sc = scene(5, n, 4);
-        const int methods[] = {REFINE_HOMOGRAPHIES_DLT, REFINE_HOMOGRAPHIES_SUBSPACE};
+        const int methods[] = {REFINE_HOMOGRAPHIES_DLT, REFINE_HOMOGRAPHIES_SUBSPACE,
+                               REFINE_HOMOGRAPHIES_BUNDLE, REFINE_HOMOGRAPHIES_ML};
         for (int method : methods)
         {
             SCOPED_TRACE(::testing::Message() << n << " planes, " << methodName(method));

@@ -1,0 +1,428 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// Decodes arbitrary bytes into a call of cv::refineHomographies and checks its outcome. Shared by
+// the libFuzzer target (test/fuzz/fuzz_refine_homographies.cpp), which aborts when the check
+// fails, and by the corpus replay in the normal test suite (test/test_fuzz_corpus.cpp).
+//
+// Layout (missing bytes read as 0, so every byte string is a valid input):
+//   byte 0      number of planes, 0..8
+//   byte 1      mode: how the points are built (see Mode)
+//   byte 2      method: 0..4, or an invalid value
+//   bytes 3..   parameters (flags, initialization, solver, criteria, ...), then per plane its
+//               point count, then the mode's data (scene parameters or raw values), then
+//               optional patches that overwrite single coordinates with special values.
+// The total number of points is capped (kMaxTotalPoints) and the iteration counts are small so
+// that one call stays fast.
+
+#ifndef MULTIHOMOGRAPHY_FUZZ_DECODE_HPP
+#define MULTIHOMOGRAPHY_FUZZ_DECODE_HPP
+
+#include "opencv2/multihomography.hpp"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <exception>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace mhfuzz {
+
+const int kMaxPlanes = 8;
+const int kMaxTotalPoints = 400;
+
+//! Reads the input front to back; past its end every read gives 0.
+class ByteReader
+{
+public:
+    ByteReader(const uint8_t* data, size_t size) : data_(data), size_(size), pos_(0) {}
+
+    uint8_t u8() { return pos_ < size_ ? data_[pos_++] : 0; }
+
+    uint16_t u16() { const uint16_t lo = u8(); return (uint16_t)(lo | (u8() << 8)); }
+
+    uint32_t u32() { const uint32_t lo = u16(); return lo | ((uint32_t)u16() << 16); }
+
+    double rawDouble()
+    {
+        uint64_t bits = 0;
+        for (int i = 0; i < 8; i++)
+            bits |= (uint64_t)u8() << (8 * i);
+        double d;
+        std::memcpy(&d, &bits, sizeof d);
+        return d;
+    }
+
+    //! Uniform in [-1, 1].
+    double unit() { return u16() / 32767.5 - 1.0; }
+
+    //! A value of one of several kinds: raw IEEE bits, a small fixed-point number, a special
+    //! value (NaN, Inf, huge, tiny, denormal, zero), a small integer.
+    double value()
+    {
+        const uint8_t kind = u8();
+        switch (kind % 4)
+        {
+        case 0: return rawDouble();
+        case 1: return (int16_t)u16() / 16.0;
+        case 2: return special(u8());
+        default: return (int8_t)u8();
+        }
+    }
+
+    static double special(uint8_t k)
+    {
+        static const double table[] = {
+            0.0, -0.0, 1.0, -1.0, std::numeric_limits<double>::quiet_NaN(),
+            std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+            1e300, -1e300, 1e-300, DBL_MIN, DBL_TRUE_MIN, DBL_MAX, -DBL_MAX, 1e6, -1e6, 1e-6,
+            1e15, 1e-15, FLT_MAX, FLT_MIN, 1e30, 0.5, 1e8};
+        return table[k % (sizeof table / sizeof table[0])];
+    }
+
+    bool exhausted() const { return pos_ >= size_; }
+
+private:
+    const uint8_t* data_;
+    size_t size_;
+    size_t pos_;
+};
+
+//! How the point sets are built.
+enum Mode
+{
+    MODE_RAW = 0,           //!< every coordinate from ByteReader::value()
+    MODE_SCENE,             //!< points of a plausible scene H_i = A + t v_i^T, plus noise
+    MODE_DUPLICATES,        //!< scene, then many points copied over others
+    MODE_COLLINEAR,         //!< scene, with the source points of some planes on a line
+    MODE_IDENTICAL_PLANES,  //!< scene, all planes (nearly) the same v
+    MODE_PURE_ROTATION,     //!< scene with t = 0 (one homography for all planes)
+    MODE_HUGE,              //!< scene scaled by a huge factor
+    MODE_TINY,              //!< scene scaled by a tiny factor
+    MODE_SAME_POINTS,       //!< scene, every plane with the same source points
+    MODE_COUNT
+};
+
+//! Everything one call needs.
+struct FuzzCase
+{
+    std::vector<cv::Mat> src, dst, masks, initial;
+    cv::RefineHomographiesParams params;
+    bool withReport = false;
+    int numPlanes = 0;
+};
+
+//! Small deterministic generator (for the scene's point positions and noise).
+struct Lcg
+{
+    uint64_t s;
+    explicit Lcg(uint64_t seed) : s(seed * 6364136223846793005ULL + 1442695040888963407ULL) {}
+    double unit()  // in [-1, 1)
+    {
+        s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+        return (double)(s >> 11) / (double)(1ULL << 52) - 1.0;
+    }
+};
+
+inline cv::Mat layoutPoints(const std::vector<cv::Point2d>& pts, int layout)
+{
+    const int n = (int)pts.size();
+    cv::Mat m64(n, 2, CV_64F);
+    for (int j = 0; j < n; j++)
+    {
+        m64.at<double>(j, 0) = pts[j].x;
+        m64.at<double>(j, 1) = pts[j].y;
+    }
+    cv::Mat out;
+    switch (layout % 8)
+    {
+    case 0: case 1: case 2: out = m64; break;                        // Nx2 CV_64F
+    case 3: m64.convertTo(out, CV_32F); break;                         // Nx2 CV_32F
+    case 4: out = m64.reshape(2, n); break;                            // Nx1 CV_64FC2
+    case 5: m64.convertTo(out, CV_32F); out = out.reshape(2, n); break; // Nx1 CV_32FC2
+    case 6: m64.convertTo(out, CV_32S); break;                         // unsupported type
+    default: out = n > 0 ? m64.t() : m64; break;                      // 2xN (unsupported)
+    }
+    return out;
+}
+
+inline cv::TermCriteria decodeCriteria(ByteReader& r, int maxCountCap)
+{
+    const uint8_t b = r.u8();
+    static const double eps[] = {1e-10, 0.0, 1e-3, 1e-20, -1.0,
+                                 std::numeric_limits<double>::quiet_NaN()};
+    int type = cv::TermCriteria::COUNT + cv::TermCriteria::EPS;
+    if ((b & 0x30) == 0x30)
+        type = (b & 0x40) ? 0 : cv::TermCriteria::COUNT;  // invalid, or COUNT only
+    const int maxCount = (b & 0x80) ? -(b & 3) : 1 + (b & 0x0f) % maxCountCap;
+    return cv::TermCriteria(type, maxCount, eps[r.u8() % 6]);
+}
+
+//! Decodes data into c (never fails: every byte string gives some call).
+inline void decodeFuzzCase(const uint8_t* data, size_t size, FuzzCase& c)
+{
+    ByteReader r(data, size);
+    const int n = r.u8() % (kMaxPlanes + 1);
+    const int mode = r.u8() % MODE_COUNT;
+    static const int methods[] = {0, 1, 2, 3, 4, 2, 3, 4, -1, 5, 1000, 2};
+    c.numPlanes = n;
+    c.params = cv::RefineHomographiesParams();
+    cv::RefineHomographiesParams& p = c.params;
+    p.method = methods[r.u8() % 12];
+
+    const uint8_t flags = r.u8();
+    p.weighted = !(flags & 1);
+    const bool useMasks = flags & 2, useInitial = flags & 4;
+    c.withReport = (flags & 8) || useMasks || useInitial;
+    const bool cameras = flags & 16;
+    p.independentIfRejected = flags & 32;
+    const int layout = (flags & 64) ? r.u8() : 0;
+    const bool patches = flags & 128;
+
+    const uint8_t pb = r.u8();
+    p.initialization = (pb % 9 == 8) ? 9 : pb % 9;  // 0 and 9 are invalid
+    p.solver = (pb / 9) % 3;                          // 2 is invalid
+    const uint8_t pb2 = r.u8();
+    p.bundleObjective = pb2 % 3;                      // 2 is invalid
+    p.refinementStart = (pb2 / 3) % 4;                // 3 is invalid
+    p.criteria = decodeCriteria(r, 30);
+    p.refinementCriteria = decodeCriteria(r, 8);
+    static const double significance[] = {0.001, 0.0, 0.5, 1.0, -1.0, 2.0, 1e-300,
+                                          std::numeric_limits<double>::quiet_NaN()};
+    p.modelSignificance = significance[pb2 / 12 % 8];
+    static const double thresholds[] = {3.0, 1.0, 1e-9, 1e9, 0.0, -1.0,
+                                        std::numeric_limits<double>::infinity()};
+    p.inlierThreshold = thresholds[r.u8() % 7];
+    if (cameras)
+    {
+        const uint8_t k = r.u8();
+        static const double focal[] = {500.0, 1.0, 1e6, 1e-6, 0.0, -300.0};
+        const double f = focal[k % 6];
+        const cv::Matx33d K(f, 0, (k & 8) ? 320.0 : 0.0, 0, f, (k & 8) ? 240.0 : 0.0, 0, 0, 1);
+        p.cameraMatrix1 = cv::Mat(K);
+        if (!(k & 64))  // else only one of the two (invalid)
+            p.cameraMatrix2 = (k & 128) ? cv::Mat(K * 1.5) : cv::Mat(K);
+        if ((k & 48) == 48)
+            p.cameraMatrix2 = cv::Mat::eye(2, 3, CV_64F);  // wrong shape
+    }
+
+    // Point counts: mostly small, sometimes 0..3 (invalid), capped in total.
+    std::vector<int> counts(n);
+    int total = 0;
+    for (int i = 0; i < n; i++)
+    {
+        const uint8_t b = r.u8();
+        int count = (b & 0x80) ? 4 + (b & 0x7f) * 2 : b % 40;
+        count = std::min(count, kMaxTotalPoints - total);
+        counts[i] = count;
+        total += count;
+    }
+
+    std::vector<std::vector<cv::Point2d>> src(n), dst(n);
+    std::vector<cv::Matx33d> truth(n, cv::Matx33d::eye());
+    if (mode == MODE_RAW)
+    {
+        for (int i = 0; i < n; i++)
+            for (int j = 0; j < counts[i]; j++)
+            {
+                const double a = r.value(), b = r.value(), e = r.value(), d = r.value();
+                src[i].emplace_back(a, b);
+                dst[i].emplace_back(e, d);
+            }
+    }
+    else
+    {
+        // H_i = A + t v_i^T in coordinates of about unit size, mapped to pixels by scale.
+        cv::Matx33d A = cv::Matx33d::eye();
+        for (int k = 0; k < 9; k++)
+            A.val[k] += 0.3 * r.unit();
+        cv::Vec3d t(r.unit(), r.unit(), r.unit());
+        if (mode == MODE_PURE_ROTATION)
+            t = cv::Vec3d(0, 0, 0);
+        const cv::Vec3d vBase(r.unit(), r.unit(), r.unit());
+        double scale = 100.0 * (1 + (r.u8() % 10));
+        if (mode == MODE_HUGE)
+            scale = std::pow(10.0, 6 + r.u8() % 12);
+        else if (mode == MODE_TINY)
+            scale = std::pow(10.0, -(int)(r.u8() % 16));
+        const double noise = (r.u8() % 8) * 1e-3;
+        const double nearEps = (r.u8() % 4) == 0 ? 0.0 : std::pow(10.0, -(int)(r.u8() % 12));
+        const uint32_t seed = r.u32();
+        Lcg g(seed);
+        const cv::Matx33d S(scale, 0, 0, 0, scale, 0, 0, 0, 1), Si = S.inv();
+        std::vector<cv::Point2d> shared;
+        for (int i = 0; i < n; i++)
+        {
+            cv::Vec3d v = mode == MODE_IDENTICAL_PLANES ?
+                vBase + nearEps * cv::Vec3d(r.unit(), r.unit(), r.unit()) :
+                cv::Vec3d(r.unit(), r.unit(), r.unit());
+            const cv::Matx33d H = S * (A + cv::Matx31d(t) * v.t()) * Si;
+            truth[i] = H;
+            const bool collinear = mode == MODE_COLLINEAR && ((seed >> i) & 1);
+            const double lineA = g.unit(), lineB = g.unit();
+            for (int j = 0; j < counts[i]; j++)
+            {
+                cv::Point2d x(g.unit(), g.unit());
+                if (collinear)
+                    x.y = lineA * x.x + lineB;
+                if (mode == MODE_SAME_POINTS)
+                {
+                    if ((int)shared.size() <= j)
+                        shared.push_back(x);
+                    x = shared[j];
+                }
+                x *= scale;
+                const cv::Vec3d y = H * cv::Vec3d(x.x, x.y, 1);
+                cv::Point2d xp(y[0] / y[2], y[1] / y[2]);
+                x += scale * noise * cv::Point2d(g.unit(), g.unit());
+                xp += scale * noise * cv::Point2d(g.unit(), g.unit());
+                src[i].push_back(x);
+                dst[i].push_back(xp);
+            }
+            if (mode == MODE_DUPLICATES && counts[i] > 0)
+            {
+                const int copies = r.u8() % (counts[i] + 1);
+                for (int k = 0; k < copies; k++)
+                {
+                    const int from = r.u8() % counts[i], to = r.u8() % counts[i];
+                    src[i][to] = src[i][from];
+                    dst[i][to] = dst[i][from];
+                }
+            }
+        }
+    }
+
+    // Patches: overwrite single coordinates with values of any kind.
+    if (patches && total > 0)
+    {
+        const int numPatches = 1 + r.u8() % 4;
+        for (int k = 0; k < numPatches; k++)
+        {
+            const int plane = r.u8() % n;
+            if (counts[plane] == 0)
+                continue;
+            const int j = r.u8() % counts[plane];
+            const uint8_t which = r.u8();
+            const double val = r.value();
+            cv::Point2d& q = (which & 1) ? dst[plane][j] : src[plane][j];
+            ((which & 2) ? q.y : q.x) = val;
+        }
+    }
+
+    c.src.clear();
+    c.dst.clear();
+    c.masks.clear();
+    c.initial.clear();
+    for (int i = 0; i < n; i++)
+    {
+        c.src.push_back(layoutPoints(src[i], layout));
+        c.dst.push_back(layoutPoints(dst[i], layout >> 3));
+    }
+    if (useMasks)
+    {
+        const uint8_t mb = r.u8();
+        for (int i = 0; i < n; i++)
+        {
+            const int len = (mb & 0x80) ? std::max(0, counts[i] - 1) : counts[i];  // wrong size
+            cv::Mat m((mb & 1) ? 1 : len, (mb & 1) ? len : 1, CV_8U);
+            uint8_t bits = r.u8();
+            for (int j = 0; j < len; j++)
+            {
+                if (j % 8 == 0 && j > 0)
+                    bits = (mb & 2) ? r.u8() : 0xff;
+                m.at<uchar>((mb & 1) ? 0 : j, (mb & 1) ? j : 0) = (bits >> (j % 8)) & 1;
+            }
+            c.masks.push_back(m);
+        }
+    }
+    if (useInitial)
+    {
+        const uint8_t hb = r.u8();
+        for (int i = 0; i < n; i++)
+        {
+            cv::Matx33d H = truth[i];
+            if (hb & 1)  // perturbed
+                for (int k = 0; k < 9; k++)
+                    H.val[k] *= 1 + 0.01 * r.unit();
+            if ((hb & 6) == 2)  // raw values
+                for (int k = 0; k < 9; k++)
+                    H.val[k] = r.value();
+            cv::Mat m(H);
+            if ((hb & 6) == 4)
+                m.convertTo(m, CV_32F);
+            if ((hb & 6) == 6 && (hb & 8))
+                m = cv::Mat::eye(3, 4, CV_64F);  // wrong shape
+            c.initial.push_back(m);
+        }
+        if ((hb & 0x30) == 0x30 && !c.initial.empty())
+            c.initial.pop_back();  // wrong count
+    }
+}
+
+//! Runs the call decoded from data; returns "" when the outcome is acceptable (a cv::Exception,
+//! or a normal return with one finite 3x3 CV_64F homography per plane and a consistent report),
+//! else what went wrong.
+inline std::string checkFuzzInput(const uint8_t* data, size_t size)
+{
+    FuzzCase c;
+    decodeFuzzCase(data, size, c);
+    std::vector<cv::Mat> H;
+    cv::RefineHomographiesReport report;
+    double rms = 0;
+    try
+    {
+        if (c.withReport)
+            rms = cv::refineHomographies(c.src, c.dst, H, report, c.params, c.masks, c.initial);
+        else
+            rms = cv::refineHomographies(c.src, c.dst, H, c.params);
+    }
+    catch (const cv::Exception&)
+    {
+        return "";  // documented rejection
+    }
+    catch (const std::exception& e)
+    {
+        return std::string("unexpected exception: ") + e.what();
+    }
+    catch (...)
+    {
+        return "unexpected exception of unknown type";
+    }
+    const std::string where = "method " + std::to_string(c.params.method) + ": ";
+    if ((int)H.size() != c.numPlanes)
+        return where + "expected " + std::to_string(c.numPlanes) + " homographies, got " +
+               std::to_string(H.size());
+    for (int i = 0; i < c.numPlanes; i++)
+    {
+        if (H[i].rows != 3 || H[i].cols != 3 || H[i].type() != CV_64F)
+            return where + "homography " + std::to_string(i) + " is not 3x3 CV_64F";
+        if (!cv::checkRange(H[i]))
+            return where + "homography " + std::to_string(i) + " is not finite";
+    }
+    if (std::isnan(rms) || rms < 0)
+        return where + "returned error is " + std::to_string(rms);
+    if (c.withReport)
+    {
+        if ((int)report.sigmas.size() != c.numPlanes)
+            return where + "report.sigmas has " + std::to_string(report.sigmas.size()) +
+                   " entries";
+        if ((int)report.covariances.size() != c.numPlanes)
+            return where + "report.covariances has " +
+                   std::to_string(report.covariances.size()) + " entries";
+        for (const cv::Mat& C : report.covariances)
+            if (C.rows != 9 || C.cols != 9 || !cv::checkRange(C))
+                return where + "a covariance is not a finite 9x9 matrix";
+        if (!report.t.empty() && !cv::checkRange(report.t))
+            return where + "report.t is not finite";
+    }
+    return "";
+}
+
+} // namespace mhfuzz
+
+#endif // MULTIHOMOGRAPHY_FUZZ_DECODE_HPP
