@@ -15,12 +15,16 @@
 // not in modules/multihomography/perf/, which OpenCV's build would compile as a ts perf test.
 //
 // Usage: perf_refine [--repeats=51] [--budget=12] [--planes=3,5,10,30,100] [--points=20,100,1000]
-//                    [--quick]
+//                    [--quick] | --scale
 //   --repeats  scenes (seeds 0, 1, ...) per cell at most;
 //   --budget   seconds per cell: a cell stops after at least 3 scenes once it has used the
 //              budget, after 1 once it has used 3 budgets (the table prints the count);
 //   --quick    smoke run: n in {3, 5}, 20 and 100 points, 11 scenes, 1 s budget (given options
-//              override it).
+//              override it);
+//   --scale    instead, time and peak memory of one run of every variant on 1000 planes x 20
+//              points and on 3 planes x 10^5 points, each in its own child process (fork): its
+//              peak resident set size (getrusage) against that of a child that only builds the
+//              scene.
 //
 // Scenes: generateSyntheticScene (Sect. 5.1.1) redraws all planes while one hides another and
 // gives up beyond about 5 planes, so the benchmark draws its own: n transparent random planes,
@@ -29,6 +33,10 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/multihomography.hpp>
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -50,7 +58,8 @@ const char* const kKeys =
     "{budget         | | seconds per cell, at least 3 scenes (12; --quick: 1) }"
     "{planes         | | numbers of planes, >= 3 (3,5,10,30,100; --quick: 3,5) }"
     "{points         | | points per plane, >= 8 (20,100,1000; --quick: 20,100) }"
-    "{quick          | | smoke run }";
+    "{quick          | | smoke run }"
+    "{scale          | | time and memory at 1000 planes x 20 points and 3 planes x 1e5 }";
 
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 const double kSigma = 1.0;        // noise, pixels
@@ -434,6 +443,57 @@ std::vector<int> parseList(const String& s)
 
 } // namespace
 
+// One run of variant `v` (or, v < 0, only the scene) on makeScene(n, points, 1) in a child
+// process; prints the child's time and status, and its peak resident set size in MiB.
+double peakMiB(int v, int n, int points)
+{
+    std::fflush(stdout);
+    const pid_t pid = fork();
+    if (pid == 0)
+    {
+        const Scene sc = makeScene(n, points, 1);
+        if (v >= 0)
+        {
+            try
+            {
+                const Run r = runVariant(kVariants[v], sc);
+                std::printf("%5d %7d  %-22s %10.1f %9.0f %7d", n, points, kVariants[v].name,
+                            r.ms, r.its, r.status);
+            }
+            catch (const cv::Exception& e)
+            {
+                std::printf("%5d %7d  %-22s raised: %s", n, points, kVariants[v].name,
+                            e.err.c_str());
+            }
+        }
+        std::fflush(stdout);
+        _exit(0);
+    }
+    int status = 0;
+    struct rusage ru;
+    if (pid < 0 || wait4(pid, &status, 0, &ru) != pid || !WIFEXITED(status))
+        return kNaN;
+    return ru.ru_maxrss / 1024.0;  // KiB on Linux
+}
+
+void printScale()
+{
+    std::printf("perf_refine --scale: one run per line, each in its own process; peak = its peak "
+                "resident set size, extra = peak minus that of a process that only builds the "
+                "scene\n%5s %7s  %-22s %10s %9s %7s %9s %9s\n", "n", "points", "variant", "ms",
+                "its", "status", "peak MiB", "extra");
+    const int cases[][2] = {{1000, 20}, {3, 100000}};
+    for (const auto& c : cases)
+    {
+        const double base = peakMiB(-1, c[0], c[1]);
+        for (int v = 0; v < V_COUNT; v++)
+        {
+            const double peak = peakMiB(v, c[0], c[1]);
+            std::printf(" %9.1f %9.1f\n", peak, peak - base);
+        }
+    }
+}
+
 int main(int argc, char** argv)
 {
     CommandLineParser parser(argc, argv, kKeys);
@@ -441,6 +501,11 @@ int main(int argc, char** argv)
     if (parser.has("help"))
     {
         parser.printMessage();
+        return 0;
+    }
+    if (parser.has("scale"))
+    {
+        printScale();
         return 0;
     }
     const bool quick = parser.has("quick");
