@@ -82,7 +82,7 @@ bool allFinite(const Outcome& r, size_t n)
 struct Summary
 {
     double error[5] = {0, 0, 0, 0, 0};
-    int threw[5] = {0, 0, 0, 0, 0}, flagged[5][9] = {};
+    int threw[5] = {0, 0, 0, 0, 0}, flagged[5][10] = {};
 };
 
 template <class Make>
@@ -103,15 +103,15 @@ Summary summarize(const char* name, int scenes, Make make)
             }
             EXPECT_TRUE(allFinite(r, sc.srcPoints.size()));
             s.error[m] += meanError(r.H, sc) / scenes;
-            for (int b = 0; b < 9; b++)
+            for (int b = 0; b < 10; b++)
                 s.flagged[m][b] += (r.report.status >> b) & 1;
         }
     }
     for (int m : kMethods)
     {
         std::printf("[degenerate] %s, %-8s: mean error index %.4f, threw %d of %d, status bits "
-                    "set (1..256):", name, kNames[m], s.error[m], s.threw[m], scenes);
-        for (int b = 0; b < 9; b++)
+                    "set (1..512):", name, kNames[m], s.error[m], s.threw[m], scenes);
+        for (int b = 0; b < 10; b++)
             std::printf(" %d", s.flagged[m][b]);
         std::printf("\n");
     }
@@ -141,11 +141,14 @@ TEST(MultiHomography_Degenerate, pure_rotation)
     EXPECT_LT(s.error[REFINE_HOMOGRAPHIES_ML], s.error[REFINE_HOMOGRAPHIES_DLT]);
 }
 
-//! Every method runs, and the joint ones beat the DLT.
+//! Every method runs, no plane is flagged undetermined, and the joint ones beat the DLT.
 void expectJointBetter(const Summary& s)
 {
     for (int m : kMethods)
+    {
         EXPECT_EQ(0, s.threw[m]) << kNames[m];
+        EXPECT_EQ(0, s.flagged[m][9]) << kNames[m];
+    }
     for (int m : {REFINE_HOMOGRAPHIES_SUBSPACE, REFINE_HOMOGRAPHIES_BUNDLE, REFINE_HOMOGRAPHIES_ML})
         EXPECT_LT(s.error[m], s.error[REFINE_HOMOGRAPHIES_DLT]) << kNames[m];
 }
@@ -181,8 +184,8 @@ TEST(MultiHomography_Degenerate, two_identical_planes)
 // A plane through the first camera's centre is seen edge-on: its points lie on a line in view 1
 // up to the noise, and its homography (singular in truth) is not determined; its DLT fits the
 // noise (error index about 100 px). SUBSPACE flags it (INCONSISTENT_PLANE) and returns that DLT;
-// BUNDLE forces the shared motion on it (about 5 px) and its model test rejects the scene. The
-// DLT method returns its estimate without a flag (see doc/api.md).
+// BUNDLE forces the shared motion on it (about 5 px) and its model test rejects the scene. Every
+// method sets PLANE_UNDETERMINED (see doc/api.md).
 TEST(MultiHomography_Degenerate, plane_through_a_camera_centre)
 {
     const Summary s = summarize("plane through camera 1's centre", 10, [](int seed) {
@@ -199,6 +202,8 @@ TEST(MultiHomography_Degenerate, plane_through_a_camera_centre)
     });
     for (int m : kMethods)
         EXPECT_EQ(0, s.threw[m]) << kNames[m];
+    for (int m : kMethods)
+        EXPECT_GE(s.flagged[m][9], 8) << kNames[m];  // PLANE_UNDETERMINED
     EXPECT_GE(s.flagged[REFINE_HOMOGRAPHIES_SUBSPACE][5], 8);  // INCONSISTENT_PLANE
     EXPECT_GE(s.flagged[REFINE_HOMOGRAPHIES_BUNDLE][7], 8);    // MODEL_REJECTED
     EXPECT_LT(s.error[REFINE_HOMOGRAPHIES_BUNDLE], 0.2 * s.error[REFINE_HOMOGRAPHIES_DLT]);

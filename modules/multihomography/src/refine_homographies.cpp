@@ -13,6 +13,7 @@
 #include "translation.hpp"
 
 #include <opencv2/core/eigen.hpp>
+#include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
 namespace cv {
@@ -202,6 +203,9 @@ Estimates estimateDltMethod(const std::vector<PlaneDlt>& dlts, RefineHomographie
 
 const char* statusMessage(int status)
 {
+    if (status & REFINE_HOMOGRAPHIES_PLANE_UNDETERMINED)
+        return "some plane's points lie on a line in one view up to the noise (seen edge-on?): "
+               "its homography is not determined by the data";
     if (status & REFINE_HOMOGRAPHIES_INDEPENDENT_RETURNED)
         return "the model test rejected one shared motion (see modelTestPValue): every plane "
                "received its own DLT homography (independentIfRejected)";
@@ -751,6 +755,25 @@ Estimates estimateByRefinement(const std::vector<PlanePoints>& pixelPlanes,
     return out;
 }
 
+// REFINE_HOMOGRAPHIES_PLANE_UNDETERMINED: in either view, the spread of a plane's points across
+// their principal line (the square root of the smaller eigenvalue of their covariance) is below
+// 3 sigma_i, so the noise alone could put them there.
+bool somePlaneUndetermined(const std::vector<PlanePoints>& planes,
+                           const std::vector<double>& sigmas)
+{
+    for (size_t i = 0; i < planes.size() && i < sigmas.size(); i++)
+        for (const Eigen::Matrix2Xd* x : {&planes[i].src, &planes[i].dst})
+        {
+            const Eigen::Matrix2Xd c = x->colwise() - x->rowwise().mean();
+            const Eigen::Matrix2d cov = c * c.transpose() / double(x->cols());
+            const double across = std::sqrt(std::max(
+                0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov).eigenvalues()[0]));
+            if (across < 3 * sigmas[i])
+                return true;
+        }
+    return false;
+}
+
 // The model test (RefineHomographiesReport::modelTest) from the planes' consistencies; true when
 // it rejects the shared motion. Only for BUNDLE and ML: the statistic is a likelihood ratio when
 // the joint homographies minimize the Sampson error under the model, which they nearly do;
@@ -805,6 +828,8 @@ double refineHomographies(InputArrayOfArrays srcPoints, InputArrayOfArrays dstPo
                         ? estimateDltMethod(dlts, report)
                     : refine ? estimateByRefinement(planes, dlts, initial, params, report)
                              : estimateJointly(planes, dlts, initial, params, report);
+    if (somePlaneUndetermined(planes, report.sigmas))
+        report.status |= REFINE_HOMOGRAPHIES_PLANE_UNDETERMINED;
     if (testModel(params, report) && params.independentIfRejected)
     {
         report.status |= REFINE_HOMOGRAPHIES_INDEPENDENT_RETURNED;

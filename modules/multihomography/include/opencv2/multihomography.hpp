@@ -155,7 +155,13 @@ enum RefineHomographiesStatus
     //! The model was rejected and RefineHomographiesParams::independentIfRejected was set: every
     //! plane received its own normalized DLT homography (and covariance), as with
     //! REFINE_HOMOGRAPHIES_DLT; the rest of the report still describes the rejected joint fit.
-    REFINE_HOMOGRAPHIES_INDEPENDENT_RETURNED = 256
+    REFINE_HOMOGRAPHIES_INDEPENDENT_RETURNED = 256,
+    //! Some plane's points lie on a line in one view up to the noise: their spread across that
+    //! line (the smaller principal deviation) is below 3 \f$\hat\sigma_i\f$ (e.g. a plane
+    //! seen edge-on, through a camera centre). Its homography is not determined by the data:
+    //! whatever the method returned for it fits the noise and should not be trusted. Set by
+    //! every method.
+    REFINE_HOMOGRAPHIES_PLANE_UNDETERMINED = 512
 };
 
 /** @brief Parameters of cv::refineHomographies.
