@@ -420,6 +420,19 @@ SceneResult runScene(const fs::path& data, const std::string& scene,
 // ---------------------------------------------------------------------------------------------
 // Tables
 
+//! The heading and rule lines of a Markdown table: the leading columns, then one per variant.
+void printHeader(const std::string& leading, const std::string& leadingRule,
+                 const std::vector<Estimator>& est)
+{
+    std::cout << leading;
+    for (const Estimator& e : est)
+        std::cout << " | " << e.name;
+    std::cout << " |\n" << leadingRule;
+    for (size_t v = 0; v < est.size(); v++)
+        std::cout << "|---:";
+    std::cout << "|\n";
+}
+
 std::string cell(const SceneResult& r, size_t v, double value)
 {
     return r.ok(v) ? cv::format("%.4f", value) : std::string("failed");
@@ -485,13 +498,8 @@ void printScene(const SceneResult& r, const std::vector<Estimator>& est, int fol
         std::cout << "**not evaluated**: " << r.error << "\n";
         return;
     }
-    std::cout << "| plane | " << (r.truth ? "points" : "inliers");
-    for (const Estimator& e : est)
-        std::cout << " | " << e.name;
-    std::cout << " |\n|---:|---:";
-    for (size_t v = 0; v < est.size(); v++)
-        std::cout << "|---:";
-    std::cout << "|\n";
+    printHeader(std::string("| plane | ") + (r.truth ? "points" : "inliers"), "|---:|---:",
+                est);
     for (size_t i = 0; i < r.inliers.size(); i++)
     {
         std::cout << "| " << i + 1 << " | " << r.inliers[i];
@@ -526,13 +534,8 @@ void printSummary(const std::vector<SceneResult>& results, const std::vector<Est
 {
     std::cout << "\n## Summary\n\npooled error (px; AdelaideRMF: hold-out, merton1: against the "
                  "true homographies) and, in parentheses, the gain over DLT, 100 (DLT - variant) "
-                 "/ DLT\n\n| scene | planes | inliers";
-    for (const Estimator& e : est)
-        std::cout << " | " << e.name;
-    std::cout << " |\n|---|---:|---:";
-    for (size_t v = 0; v < est.size(); v++)
-        std::cout << "|---:";
-    std::cout << "|\n";
+                 "/ DLT\n\n";
+    printHeader("| scene | planes | inliers", "|---|---:|---:", est);
     for (const SceneResult& r : results)
     {
         std::cout << "| " << r.name << (r.truth ? " (vs. true H)" : "") << " | "
