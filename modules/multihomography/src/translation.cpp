@@ -118,10 +118,10 @@ Eigen::Matrix<double, 3, 9> buildS(const Eigen::Matrix<double, 6, 3>& N)
 
 TranslationEstimate translationFromHomographies(const std::vector<Vector9d>& h,
                                                 const std::vector<Matrix9d>& covariances,
-                                                bool weighted)
+                                                bool weighted, int maxPlanes)
 {
-    CV_Assert(h.size() >= 3 && h.size() == covariances.size());
-    const std::vector<std::pair<int, int> > pairs = selectPairs(covariances, 5);
+    CV_Assert(h.size() >= 3 && h.size() == covariances.size() && maxPlanes >= 3);
+    const std::vector<std::pair<int, int> > pairs = selectPairs(covariances, maxPlanes);
     Eigen::MatrixXd M, CM;
     buildM(h, covariances, pairs, M, CM);
 

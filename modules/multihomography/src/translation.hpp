@@ -42,10 +42,14 @@ struct TranslationEstimate
 /** t from >= 3 homographies (Sect. 3.2.1): M (4) and its C_M (Appendix E), the null space of
 the C_M-weighted rank-3 approximation of M (Appendix E's objective, minimized on the Grassmann
 manifold as Manton et al.: weighted_low_rank.hpp), S (5) and its left null vector (Appendix C).
-With `weighted` false, the plain SVD null space of M is used. */
+With `weighted` false, the plain SVD null space of M is used. M is built from the pairs of
+selectPairs(covariances, maxPlanes): its weighted null space costs O(C(maxPlanes, 2)^2) memory,
+and the default bound keeps it at 30 x 6 with a 180 x 180 C_M whatever the number of planes.
+test_translation_pairs.cpp measures what the bound costs in accuracy against all pairs. */
+const int kMaxPlanesInM = 5;
 TranslationEstimate translationFromHomographies(const std::vector<Vector9d>& h,
                                                 const std::vector<Matrix9d>& covariances,
-                                                bool weighted);
+                                                bool weighted, int maxPlanes = kMaxPlanesInM);
 
 /** The epipole in view 2, t ~ e' with e'^T F = 0, from the fundamental matrix F of all
 correspondences by the 8-point algorithm with rank-2 enforcement (points already jointly

@@ -1,0 +1,161 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// Issue 6: M of Appendix A has 3 C(n, 2) rows and its covariance C_M is 18 C(n, 2) square, so
+// translationFromHomographies builds M from the pairs of the kMaxPlanesInM best-determined
+// planes only. These tests measure what that bound costs: t from the bounded M against t from
+// all pairs on many-plane scenes, and the joint estimate against the DLT when the bound is
+// active. Scenes come from scene_builder.hpp (seeded).
+
+#include "opencv2/multihomography.hpp"
+
+#include <gtest/gtest.h>
+#include <Eigen/Dense>
+#include <opencv2/core/eigen.hpp>
+
+#include "dlt.hpp"
+#include "normalization.hpp"
+#include "translation.hpp"
+#include "scene_builder.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <vector>
+
+namespace {
+
+using namespace cv;
+using namespace mhtest;
+using namespace cv::multihomography::detail;
+
+double median(std::vector<double> v)
+{
+    std::sort(v.begin(), v.end());
+    const size_t m = v.size() / 2;
+    return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+//! n planes spread over the view at depths 8-12, tilted up to 1 rad, with a general motion.
+SyntheticScene manyPlaneScene(int n, std::mt19937_64& rng)
+{
+    std::uniform_real_distribution<double> u(-1, 1);
+    const Matx33d K = randomK(rng), R = randomRotation(0.2, rng);
+    const Vec3d t(2 * u(rng), u(rng), 0.5 * u(rng));
+    std::vector<PlaneSpec> planes;
+    for (int k = 0; k < n; k++)
+        planes.push_back({tilted(1.0, rng), Vec3d(3 * u(rng), 2 * u(rng), 10 + 2 * u(rng))});
+    return buildScene(K, R, t, planes, 20, 1.0, 1.0, rng);
+}
+
+PlanePoints toPlanePoints(const Mat& src, const Mat& dst)
+{
+    PlanePoints p;
+    Eigen::MatrixXd s, d;
+    cv2eigen(src, s);
+    cv2eigen(dst, d);
+    p.src = s.transpose();
+    p.dst = d.transpose();
+    return p;
+}
+
+//! Angle (rad) between t from the per-plane DLTs, with M from the pairs of maxPlanes planes, and
+//! the true translation direction, both in the jointly normalized frame of the algorithm.
+void translationErrors(const SyntheticScene& sc, const std::vector<int>& bounds, bool weighted,
+                       std::vector<std::vector<double> >& errors)
+{
+    std::vector<PlanePoints> planes;
+    for (size_t k = 0; k < sc.srcPoints.size(); k++)
+        planes.push_back(toPlanePoints(sc.srcPoints[k], sc.dstPoints[k]));
+    Eigen::Matrix3d T, Tp;
+    ASSERT_TRUE(jointNormalization(planes, T, Tp));
+    const std::vector<PlanePoints> normalized = normalizePlanes(planes, T, Tp);
+    std::vector<Vector9d> h;
+    std::vector<Matrix9d> cov;
+    for (const PlanePoints& p : normalized)
+    {
+        const DltResult dlt = estimateDlt(p);
+        h.push_back(dlt.h);
+        cov.push_back(nullVectorCovariance(p, Matrix9d::Identity(), dlt.null, sc.sigmas[0],
+                                           T(0, 0), Tp(0, 0)));
+    }
+    Eigen::Vector3d tTrue;
+    cv2eigen(sc.t, tTrue);
+    tTrue = (Tp * tTrue).normalized();
+    for (size_t b = 0; b < bounds.size(); b++)
+    {
+        const TranslationEstimate te = translationFromHomographies(h, cov, weighted, bounds[b]);
+        errors[b].push_back(std::acos(std::min(1.0, std::abs(te.t.dot(tTrue)))));
+    }
+}
+
+// 8 planes: M from the 5 best planes (10 pairs) against all 28 pairs, weighted as in SUBSPACE
+// and unweighted.
+TEST(MultiHomography_TranslationPairs, bounded_m_costs_little_against_all_pairs)
+{
+    const int scenes = 60, n = 8;
+    const std::vector<int> bounds = {kMaxPlanesInM, n};
+    for (bool weighted : {true, false})
+    {
+        std::mt19937_64 rng(606);
+        std::vector<std::vector<double> > errors(bounds.size());
+        for (int s = 0; s < scenes; s++)
+            translationErrors(manyPlaneScene(n, rng), bounds, weighted, errors);
+        const double bounded = median(errors[0]), all = median(errors[1]);
+        int worse = 0, better = 0;
+        for (int s = 0; s < scenes; s++)
+        {
+            worse += errors[0][s] > 2 * errors[1][s];
+            better += errors[1][s] > 2 * errors[0][s];
+        }
+        std::printf("  t error (%s), %d planes, median over %d scenes: M of %d planes %.4f rad, "
+                    "of all %d planes %.4f rad; bounded > 2x worse in %d scenes, > 2x better in "
+                    "%d\n", weighted ? "weighted" : "plain SVD", n, scenes, kMaxPlanesInM,
+                    bounded, n, all, worse, better);
+        // The bound may lose a little: fewer pairs, fewer equations. It must not lose much.
+        EXPECT_LT(bounded, 1.25 * all) << "weighted " << weighted;
+        EXPECT_LE(worse, better + scenes / 10) << "weighted " << weighted;
+        // And the test can tell: t is recovered far better than a random direction (~1 rad).
+        EXPECT_LT(bounded, 0.3) << "weighted " << weighted;
+    }
+}
+
+// End to end with the bound active (12 planes > kMaxPlanesInM): SUBSPACE still improves on the
+// DLT, measured on the noise-free points of every plane.
+TEST(MultiHomography_TranslationPairs, subspace_beats_dlt_with_many_planes)
+{
+    std::mt19937_64 rng(607);
+    const int scenes = 30, n = 12;
+    std::vector<double> dltErr, subErr;
+    for (int s = 0; s < scenes; s++)
+    {
+        const SyntheticScene sc = manyPlaneScene(n, rng);
+        std::vector<Mat> dlt, sub;
+        for (int k = 0; k < n; k++)
+            dlt.push_back(findHomography(sc.srcPoints[k], sc.dstPoints[k], 0));
+        RefineHomographiesParams params;
+        params.method = REFINE_HOMOGRAPHIES_SUBSPACE;
+        refineHomographies(sc.srcPoints, sc.dstPoints, sub, params);
+        ASSERT_EQ((int)sub.size(), n);
+        for (const std::vector<Mat>* H : {&dlt, &sub})
+        {
+            double sum = 0;
+            int count = 0;
+            for (int k = 0; k < n; k++)
+            {
+                Mat mapped;
+                perspectiveTransform(sc.cleanSrc[k].reshape(2), mapped, (*H)[k]);
+                const Mat diff = mapped.reshape(1) - sc.cleanDst[k];
+                sum += diff.dot(diff);
+                count += diff.rows;
+            }
+            (H == &dlt ? dltErr : subErr).push_back(std::sqrt(sum / count));
+        }
+    }
+    const double d = median(dltErr), p = median(subErr);
+    std::printf("  %d planes, median over %d scenes of the RMS error on noise-free points: DLT "
+                "%.4f px, SUBSPACE %.4f px (%+.1f %%)\n", n, scenes, d, p, 100 * (p / d - 1));
+    EXPECT_LT(p, 0.95 * d);
+}
+
+} // namespace
