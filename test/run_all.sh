@@ -6,7 +6,8 @@
 # Runs every test on a fresh Debian 12 machine (as root): installs what is missing, builds the
 # standalone C++ build in <repository>/build/cpp and runs its GoogleTest suite with ctest, then
 # builds OpenCV's cv2 with this module (scripts/build_cv2.sh, cached outside the clone) and runs
-# the Python tests with pytest. Exits non-zero when any step or test fails.
+# the Python tests with pytest, and last the C++ suite again under ASan + UBSan
+# (scripts/sanitize.sh). Exits non-zero when any step or test fails.
 #   test/run_all.sh
 set -euo pipefail
 
@@ -28,4 +29,7 @@ MH_CXX_REFERENCE="${BUILD_DIR}/cxx_reference.yml"
 cd "${REPO_ROOT}"
 MH_CXX_REFERENCE="${MH_CXX_REFERENCE}" PYTHONPATH="${REPO_ROOT}/build/python" \
     python3 -m pytest -q modules/multihomography/misc/python/test
+
+echo "== C++ under AddressSanitizer + UndefinedBehaviorSanitizer"
+"${REPO_ROOT}/scripts/sanitize.sh"
 echo "All tests passed."
