@@ -274,7 +274,7 @@ TEST(MultiHomography_Degenerate, every_method_is_deterministic)
 // what serial calls get: no global mutable state.
 TEST(MultiHomography_Degenerate, concurrent_calls_match_serial_ones)
 {
-    const int threads = 8, rounds = 3;
+    const int threads = 8, rounds = 10;
     std::vector<SyntheticScene> scenes;
     SyntheticSceneParams sp;
     for (int i = 0; i < threads; i++)

@@ -297,7 +297,15 @@ RefinementResult refineMotion(const std::vector<PlanePoints>& planes, const Fram
     const bool calibrated = options.calibration != nullptr;
     const MotionModel m0 = calibrated ? calibratedGauge(start) : generalGauge(start);
 
-    double aParam[9], qParam[4], tParam[3];
+    // All parameters in one buffer, in this order: Ceres orders the parameter blocks of an
+    // elimination group by address, so separate allocations (stack, heap, another thread's
+    // arena) would change the order of the reduced system's sums, and the result in the last
+    // bits, from call to call.
+    std::vector<double> store(16 + 3 * n);
+    double* const aParam = store.data();
+    double* const qParam = aParam + 9;
+    double* const tParam = qParam + 4;
+    const auto vBlock = [&](size_t k) { return tParam + 3 + 3 * k; };
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++)
             aParam[3 * i + j] = m0.A(i, j);
@@ -306,7 +314,8 @@ RefinementResult refineMotion(const std::vector<PlanePoints>& planes, const Fram
                                           qParam);
     for (int i = 0; i < 3; i++)
         tParam[i] = m0.t[i];
-    std::vector<Eigen::Vector3d> vParam = m0.v;
+    for (size_t k = 0; k < n; k++)
+        Eigen::Map<Eigen::Vector3d>(vBlock(k)) = m0.v[k];
     double* motion = calibrated ? qParam : aParam;
 
     ceres::Problem problem;
@@ -316,11 +325,11 @@ RefinementResult refineMotion(const std::vector<PlanePoints>& planes, const Fram
         problem.AddParameterBlock(aParam, 9, new ceres::SphereManifold<9>());
     problem.AddParameterBlock(tParam, 3, new ceres::SphereManifold<3>());
     for (size_t k = 0; k < n; k++)
-        problem.AddParameterBlock(vParam[k].data(), 3);
+        problem.AddParameterBlock(vBlock(k), 3);
     // The general gauge fixes v_0 = 0, and with one plane t plays no role.
     const bool fixFirst = !calibrated;
     if (fixFirst)
-        problem.SetParameterBlockConstant(vParam[0].data());
+        problem.SetParameterBlockConstant(vBlock(0));
     if (fixFirst && n == 1)
         problem.SetParameterBlockConstant(tParam);
 
@@ -376,7 +385,7 @@ RefinementResult refineMotion(const std::vector<PlanePoints>& planes, const Fram
                                                 options.cost, x, xp, s, sp, sigma, side)
                            : correspondenceCost(GeneralMotion(), options.cost, x, xp, s, sp,
                                                 sigma, side);
-            std::vector<double*> blocks = {motion, tParam, vParam[k].data()};
+            std::vector<double*> blocks = {motion, tParam, vBlock(k)};
             if (latent)
                 blocks.push_back(y[point].data());
             problem.AddResidualBlock(cost, nullptr, blocks);
@@ -424,7 +433,7 @@ RefinementResult refineMotion(const std::vector<PlanePoints>& planes, const Fram
         for (Eigen::Vector2d& p : y)
             ordering->AddElementToGroup(p.data(), 0);
         for (size_t k = fixFirst ? 1 : 0; k < n; k++)
-            ordering->AddElementToGroup(vParam[k].data(), latent ? 1 : 0);
+            ordering->AddElementToGroup(vBlock(k), latent ? 1 : 0);
         ordering->AddElementToGroup(motion, 1);
         ordering->AddElementToGroup(tParam, 1);
         so.linear_solver_ordering.reset(ordering);
@@ -469,7 +478,9 @@ RefinementResult refineMotion(const std::vector<PlanePoints>& planes, const Fram
     else
         m.A = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> >(aParam);
     m.t = Eigen::Vector3d(tParam[0], tParam[1], tParam[2]);
-    m.v = vParam;
+    m.v.resize(n);
+    for (size_t k = 0; k < n; k++)
+        m.v[k] = Eigen::Map<const Eigen::Vector3d>(vBlock(k));
     return result;
 }
 
