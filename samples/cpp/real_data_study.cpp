@@ -97,24 +97,6 @@ Estimator estimator(const std::string& name)
     throw std::logic_error("no variant " + name);
 }
 
-std::vector<std::string> splitList(const std::string& s)
-{
-    std::vector<std::string> out;
-    std::stringstream ss(s);
-    std::string item;
-    while (std::getline(ss, item, ','))
-        if (!item.empty())
-            out.push_back(item);
-    return out;
-}
-
-std::string lower(std::string s)
-{
-    for (char& c : s)
-        c = char(std::tolower(static_cast<unsigned char>(c)));
-    return s;
-}
-
 //! The variants named by --variants, in the order of kVariants, DLT first and always.
 std::vector<Estimator> chooseVariants(const std::string& arg)
 {

@@ -17,11 +17,13 @@
 #include <opencv2/multihomography.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <numeric>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -145,6 +147,29 @@ inline std::vector<Mat> fitHomographies(const Planes& p, const cv::RefineHomogra
     cv::RefineHomographiesReport unused;
     cv::refineHomographies(p.src, p.dst, H, report ? *report : unused, params);
     return H;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Command lines
+
+//! The comma-separated items of s, empty ones skipped.
+inline std::vector<std::string> splitList(const std::string& s)
+{
+    std::vector<std::string> out;
+    std::stringstream ss(s);
+    std::string item;
+    while (std::getline(ss, item, ','))
+        if (!item.empty())
+            out.push_back(item);
+    return out;
+}
+
+//! s in lower case (ASCII).
+inline std::string lower(std::string s)
+{
+    for (char& c : s)
+        c = char(std::tolower(static_cast<unsigned char>(c)));
+    return s;
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -22,25 +22,29 @@ static int countSets(InputArrayOfArrays a, const char* name)
     return (int)a.total();
 }
 
-// One point set as a 2 x N matrix.
-static Eigen::Matrix2Xd readPointSet(InputArrayOfArrays a, int i, const char* name)
+Eigen::Matrix2Xd readPointArray(const Mat& m, const std::string& name)
 {
-    const Mat m = a.getMat(i);
     const int count = m.checkVector(2);
     if (count < 0 || (m.depth() != CV_32F && m.depth() != CV_64F))
         CV_Error_(Error::StsUnsupportedFormat,
-                  ("%s[%d]: expected an Nx2 or Nx1x2 CV_32F/CV_64F array or a vector of "
-                   "Point2f/Point2d, got %dx%d type %s", name, i, m.rows, m.cols,
+                  ("%s: expected an Nx2 or Nx1x2 CV_32F/CV_64F array or a vector of "
+                   "Point2f/Point2d, got %dx%d type %s", name.c_str(), m.rows, m.cols,
                    typeToString(m.type()).c_str()));
     Mat m64;
     m.reshape(1, count).convertTo(m64, CV_64F);
     if (!checkRange(m64, true, nullptr, -DBL_MAX, DBL_MAX))
-        CV_Error_(Error::StsBadArg, ("%s[%d]: expected finite coordinates, found NaN or Inf",
-                                     name, i));
+        CV_Error_(Error::StsBadArg, ("%s: expected finite coordinates, found NaN or Inf",
+                                     name.c_str()));
     Eigen::Matrix2Xd x(2, count);
     for (int j = 0; j < count; j++)
         x.col(j) = Eigen::Vector2d(m64.at<double>(j, 0), m64.at<double>(j, 1));
     return x;
+}
+
+// One point set as a 2 x N matrix.
+static Eigen::Matrix2Xd readPointSet(InputArrayOfArrays a, int i, const char* name)
+{
+    return readPointArray(a.getMat(i), format("%s[%d]", name, i));
 }
 
 static std::vector<uchar> readMask(InputArrayOfArrays masks, int i, int count)

@@ -17,6 +17,10 @@ std::vector<PlanePoints> readPlanes(InputArrayOfArrays srcPoints, InputArrayOfAr
                                     InputArrayOfArrays initialHomographies,
                                     double inlierThreshold);
 
+//! One Nx2 / Nx1x2 CV_32F/CV_64F array (or vector of Point2f/Point2d) of finite points as a
+//! 2 x N matrix; raises naming `name` otherwise.
+Eigen::Matrix2Xd readPointArray(const Mat& m, const std::string& name);
+
 //! The caller's initial homographies (one invertible 3x3 per plane), for
 //! REFINE_HOMOGRAPHIES_START_INITIAL and REFINE_HOMOGRAPHIES_INIT_INITIAL.
 std::vector<Eigen::Matrix3d> readInitialHomographies(InputArrayOfArrays initialHomographies,

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cmath>
 #include <vector>
 
 namespace cv { namespace multihomography { namespace detail {
@@ -49,6 +50,13 @@ inline double symmetricTransfer2(const Eigen::Matrix3d& H, const Eigen::Matrix3d
 {
     return ((H * x.homogeneous()).hnormalized() - xp).squaredNorm() +
            ((Hinv * xp.homogeneous()).hnormalized() - x).squaredNorm();
+}
+
+//! The scale findHomography leaves a homography at, for h of unit norm: h33 unless it is tiny
+//! (|h33| <= 1e-8), then 1 (unit Frobenius norm).
+inline double findHomographyScale(const Vector9d& unitH)
+{
+    return std::abs(unitH[8]) > 1e-8 ? unitH[8] : 1.0;
 }
 
 //! Row-major vectorization h = vec(H^T) of a 3x3 matrix, the paper's convention.

@@ -152,13 +152,11 @@ HomographyEstimate dltEstimate(const PlanePoints& points, const DltResult& dlt, 
 // Jacobian of the scaling applied to the covariance.
 void scaleLikeFindHomography(const HomographyEstimate& e, Mat& H, Mat& C)
 {
-    Vector9d out = e.h;
+    const double scale = findHomographyScale(e.h);
+    const Vector9d out = e.h / scale;
     Matrix9d J = Matrix9d::Identity();
-    if (std::abs(e.h[8]) > 1e-8)
-    {
-        out = e.h / e.h[8];
-        J = (Matrix9d::Identity() - out * Vector9d::Unit(8).transpose()) / e.h[8];
-    }
+    if (scale != 1.0)
+        J = (Matrix9d::Identity() - out * Vector9d::Unit(8).transpose()) / scale;
     const Eigen::Matrix3d Hout = unvecRowMajor(out);
     eigen2cv(Hout, H);
     const Matrix9d Cout = J * e.covariance * J.transpose();

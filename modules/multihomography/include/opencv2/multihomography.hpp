@@ -391,6 +391,102 @@ double refineHomographies(InputArrayOfArrays srcPoints, InputArrayOfArrays dstPo
                           InputArrayOfArrays masks = noArray(),
                           InputArrayOfArrays initialHomographies = noArray());
 
+/** @brief Parameters of cv::findMultipleHomographies.
+
+The defaults were chosen on AdelaideRMF (@cite Wong2011), see doc/discovery.md; they suit
+images of about 0.3-1 Mpixel with SIFT-like matches.
+
+@sa findMultipleHomographies
+*/
+struct CV_EXPORTS_W_SIMPLE MultipleHomographiesParams
+{
+    CV_WRAP MultipleHomographiesParams();
+
+    //! Inlier threshold in pixels on the symmetric transfer distance
+    //! \f$\sqrt{(d(x', \mathcal{H} x)^2 + d(x, \mathcal{H}^{-1} x')^2) / 2}\f$. 6 by default:
+    //! hand-labelled "planes" of real buildings have relief and lens distortion of several
+    //! pixels (about 0.3-1 Mpixel images). Use about 3 times the matches' noise for flat planes.
+    CV_PROP_RW double threshold;
+    //! Most planes reported. 8 by default.
+    CV_PROP_RW int maxPlanes;
+    //! Fewest points a plane may keep; it is also the price of a plane in the energy (a plane is
+    //! added only when it explains about half that many points better). 15 by default.
+    CV_PROP_RW int minInliers;
+    //! Number of 4-point proposals, each drawn from a point and three of its nearest neighbours
+    //! in the first image. 1500 by default.
+    CV_PROP_RW int proposals;
+    //! Neighbourhood size of the proposals (nearest neighbours in the first image). 10 by default.
+    CV_PROP_RW int neighbors;
+    //! Weight w of the neighbourhood term: a match pays w times the fraction of its nearest
+    //! neighbours (params.neighbors, first view) that lie on another plane. 0.5 by default;
+    //! 0 labels every match by its own residuals alone.
+    CV_PROP_RW double spatialWeight;
+    //! Estimator of the final homographies, a cv::RefineHomographiesMethod:
+    //! REFINE_HOMOGRAPHIES_BUNDLE by default. With REFINE_HOMOGRAPHIES_DLT each plane keeps its
+    //! own least-squares homography and no shared motion is imposed (RANK4 is not accepted).
+    CV_PROP_RW int refineMethod;
+    //! Seed of the proposals' random sampling: the same input and seed give the same output.
+    CV_PROP_RW int seed;
+};
+
+/** @brief Finds the planes among the matches of two views and their jointly refined homographies.
+
+@param srcPoints Matches in the first view: an Nx2 or Nx1x2 CV_32F/CV_64F array or a
+std::vector<Point2f> / std::vector<Point2d>.
+@param dstPoints The corresponding points of the second view, same layout and count.
+@param homographies Output: one 3x3 CV_64F homography per plane found, \f$x' \sim \mathcal{H}_k x\f$,
+ordered by decreasing number of points, scaled as refineHomographies does.
+@param labels Output: Nx1 CV_32S, the plane index k of each match (into `homographies`) or -1 for
+an outlier (a false match, or a match on no plane found).
+@param params see MultipleHomographiesParams.
+@return The number of planes found (0 when none has params.minInliers points; then `labels` is
+all -1 and `homographies` empty).
+
+The planes are found by minimizing an energy of the labelling (@cite Isack2012):
+\f[ E(L, \{\mathcal{H}_k\}) = \sum_j \min\left(\frac{d^2(j, \mathcal{H}_{l_j})}{\epsilon^2}, 1\right)
+    + \lambda\, |\{k\}| , \f]
+an outlier costing 1, each plane \f$\lambda = \f$ params.minInliers / 2, \f$\epsilon\f$ =
+params.threshold and \f$d\f$ the symmetric transfer distance; the assignment adds a
+neighbourhood term (params.spatialWeight) between plane labels. Planes are proposed by
+4-point samples of spatial neighbours; a greedy step adds the proposal that lowers \f$E\f$ most,
+then assignment, least-squares re-estimation (normalized DLT), removal of a plane whose removal
+lowers \f$E\f$ and further greedy additions alternate until the labels stop changing. With two or
+more planes the homographies are then refined jointly by refineHomographies
+(params.refineMethod), so that they share one camera motion, i.e. one fundamental matrix
+\f$F \sim [e']_\times \mathcal{H}_k\f$ for every k, and the matches are re-assigned to the
+refined homographies. A plane that keeps fewer than half its points under its refined homography
+is incompatible with the motion of the others (a spurious plane, or a moving object): it is
+removed, its points are re-assigned, and the refinement runs again. Last, the epipole of the
+shared motion (of the refinement, or for one plane from its parallax, \f$F = [e']_\times
+\mathcal{H}\f$) recovers outliers that lie within 3 \f$\epsilon\f$ of a plane's homography and
+within \f$\epsilon / 2\f$ of its epipolar line, with most of their neighbours on that plane:
+relief and lens distortion move a plane's matches along the epipolar lines, false matches
+rarely stay on them.
+
+@note Fewer than 4 matches, or no plane with params.minInliers points, give 0 planes and all
+labels -1. Unequal counts, NaN/Inf coordinates, wrong types and invalid parameters raise
+cv::Exception naming the argument.
+
+@sa refineHomographies, findHomography, labelMisclassification
+*/
+CV_EXPORTS_W int findMultipleHomographies(InputArray srcPoints, InputArray dstPoints,
+                                          OutputArrayOfArrays homographies, OutputArray labels,
+                                          const MultipleHomographiesParams& params =
+                                              MultipleHomographiesParams());
+
+/** @brief Misclassification error of a labelling against a reference labelling.
+
+The fraction of the points whose label differs from the reference after the best one-to-one
+matching of the label values (Hungarian algorithm on the contingency table), every distinct
+value being one class, outliers included (e.g. -1 of findMultipleHomographies against 0 of
+AdelaideRMF): the measure of multi-model fitting benchmarks such as @cite Wong2011.
+
+@param labels N integer labels (CV_32S, any shape with N elements).
+@param groundTruth N reference labels, same count.
+@return The misclassified fraction, in [0, 1].
+*/
+CV_EXPORTS_W double labelMisclassification(InputArray labels, InputArray groundTruth);
+
 } // namespace cv
 
 //! @}

@@ -1,0 +1,289 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// cv::findMultipleHomographies: plane discovery by energy minimization over 4-point proposals
+// (plane_labelling.hpp), then the joint refinement of cv::refineHomographies with removal of the
+// planes that the shared motion cannot explain.
+
+#include "precomp.hpp"
+#include "input_validation.hpp"
+#include "plane_labelling.hpp"
+#include "plane_parallax.hpp"
+#include "plane_proposals.hpp"
+
+#include <opencv2/core/eigen.hpp>
+
+#include <cmath>
+
+namespace cv {
+
+MultipleHomographiesParams::MultipleHomographiesParams()
+    : threshold(6.0),
+      maxPlanes(8),
+      minInliers(15),
+      proposals(1500),
+      neighbors(10),
+      spatialWeight(0.5),
+      refineMethod(REFINE_HOMOGRAPHIES_BUNDLE),
+      seed(0)
+{
+}
+
+namespace multihomography { namespace detail {
+
+static void validateDiscoveryParams(const MultipleHomographiesParams& p)
+{
+    if (!(p.threshold > 0) || !std::isfinite(p.threshold))
+        CV_Error_(Error::StsBadArg, ("params.threshold: expected a finite inlier threshold > 0 "
+                                     "(pixels), got %g", p.threshold));
+    CV_CheckGE(p.maxPlanes, 1, "params.maxPlanes: expected at least 1 plane");
+    CV_CheckLE(p.maxPlanes, 1000, "params.maxPlanes: expected at most 1000 planes");
+    CV_CheckGE(p.minInliers, 4, "params.minInliers: expected at least 4 points per plane");
+    CV_CheckGE(p.proposals, 1, "params.proposals: expected at least 1 proposal");
+    CV_CheckLE(p.proposals, 1000000, "params.proposals: expected at most 10^6 proposals");
+    CV_CheckGE(p.neighbors, 3, "params.neighbors: expected at least 3 neighbours");
+    CV_CheckLE(p.neighbors, 64, "params.neighbors: expected at most 64 neighbours");
+    if (!(p.spatialWeight >= 0) || !std::isfinite(p.spatialWeight))
+        CV_Error_(Error::StsBadArg, ("params.spatialWeight: expected a finite weight >= 0, got "
+                                     "%g", p.spatialWeight));
+    if (p.refineMethod != REFINE_HOMOGRAPHIES_DLT && p.refineMethod != REFINE_HOMOGRAPHIES_SUBSPACE &&
+        p.refineMethod != REFINE_HOMOGRAPHIES_BUNDLE && p.refineMethod != REFINE_HOMOGRAPHIES_ML)
+        CV_Error_(Error::StsBadArg, ("params.refineMethod: expected REFINE_HOMOGRAPHIES_DLT (0), "
+                                     "_SUBSPACE (2), _BUNDLE (3) or _ML (4), got %d",
+                                     p.refineMethod));
+}
+
+// The matches of every plane, as refineHomographies takes them.
+static void splitByPlane(const PlanePoints& all, const PlaneLabelling& L, std::vector<Mat>& src,
+                         std::vector<Mat>& dst)
+{
+    src.assign(L.H.size(), Mat());
+    dst.assign(L.H.size(), Mat());
+    for (int j = 0; j < all.size(); j++)
+        if (L.labels[j] >= 0)
+        {
+            src[L.labels[j]].push_back(Point2d(all.src(0, j), all.src(1, j)));
+            dst[L.labels[j]].push_back(Point2d(all.dst(0, j), all.dst(1, j)));
+        }
+}
+
+static std::vector<Eigen::Matrix3d> toEigen(const std::vector<Mat>& Hs)
+{
+    std::vector<Eigen::Matrix3d> out;
+    for (const Mat& H : Hs)
+    {
+        Eigen::Matrix3d E;
+        for (int r = 0; r < 3; r++)
+            for (int c = 0; c < 3; c++)
+                E(r, c) = H.at<double>(r, c);
+        out.push_back(E);
+    }
+    return out;
+}
+
+// Joint refinement of the labelled planes, and their shared epipole e' (pixels) when the
+// estimate has one. Returns false when refineHomographies cannot run on them (e.g. two planes
+// whose matches do not determine the epipole); `H` is then unchanged.
+static bool refineJointly(const PlanePoints& all, const PlaneLabelling& L, int method,
+                          std::vector<Eigen::Matrix3d>& H, Eigen::Vector3d* epipole = nullptr,
+                          bool* haveEpipole = nullptr, std::vector<double>* consistency = nullptr)
+{
+    std::vector<Mat> src, dst, joint;
+    splitByPlane(all, L, src, dst);
+    RefineHomographiesParams rp;
+    rp.method = method;
+    RefineHomographiesReport report;
+    try
+    {
+        refineHomographies(src, dst, joint, report, rp);
+    }
+    catch (const cv::Exception&)
+    {
+        return false;
+    }
+    H = toEigen(joint);
+    if (consistency)
+        *consistency = report.planeConsistency;
+    if (haveEpipole)
+    {
+        *haveEpipole = report.t.total() == 3;
+        if (*haveEpipole)
+            *epipole = Eigen::Vector3d(report.t.at<double>(0), report.t.at<double>(1),
+                                       report.t.at<double>(2));
+    }
+    return true;
+}
+
+// How well the other planes agree without plane k: the fraction of their matches within the
+// threshold of their joint homographies (BUNDLE: SUBSPACE would give an inconsistent plane
+// its own DLT homography); 0 when that refinement fails.
+static double othersAgreeWithout(const LabellingProblem& P, const PlaneLabelling& L, size_t k)
+{
+    PlaneLabelling others;
+    std::vector<int> remap(L.H.size(), -1);
+    for (size_t o = 0; o < L.H.size(); o++)
+        if (o != k)
+        {
+            remap[o] = (int)others.H.size();
+            others.H.push_back(L.H[o]);
+        }
+    for (int j = 0; j < P.all.size(); j++)
+        others.labels.push_back(L.labels[j] < 0 ? -1 : remap[L.labels[j]]);
+    std::vector<Eigen::Matrix3d> H = others.H;
+    if (!refineJointly(P.all, others, REFINE_HOMOGRAPHIES_BUNDLE, H))
+        return 0;
+    int members = 0, kept = 0;
+    for (size_t o = 0; o < H.size(); o++)
+    {
+        const Eigen::Matrix3d Hinv = H[o].inverse();
+        for (int j = 0; j < P.all.size(); j++)
+            if (others.labels[j] == (int)o)
+            {
+                members++;
+                kept += matchCost(H[o], Hinv, P.all.src.col(j), P.all.dst.col(j),
+                                  P.threshold) < 1;
+            }
+    }
+    return members > 0 ? (double)kept / members : 0;
+}
+
+/** Joint refinement with removal of incompatible planes: after refining, every plane must keep
+at least half of its matches (and minInliers) under its refined homography. Otherwise one plane
+is removed, the others are settled again on their own homographies, and the refinement is
+repeated. With 4 or more planes the removed plane is, among those that lost their matches, the
+one without which the others agree best under their joint motion (othersAgreeWithout: from 3 or more planes that motion is well
+determined); with 3 or 2 planes, whose epipole is poorly determined without one of them, the
+plane that the joint motion fits worst (largest RefineHomographiesReport::planeConsistency, its
+misfit relative to its own noise). The final matches are those of the refined homographies,
+refined once more on them. */
+static PlaneLabelling refineAndPrune(const LabellingProblem& P, PlaneLabelling L, int method,
+                                     Eigen::Vector3d& epipole, bool& haveEpipole)
+{
+    const PlanePoints& all = P.all;
+    haveEpipole = false;
+    while (L.H.size() >= 2)
+    {
+        std::vector<Eigen::Matrix3d> H = L.H;
+        std::vector<double> consistency;
+        if (!refineJointly(all, L, method, H, nullptr, nullptr, &consistency))
+            return L;
+        const std::vector<int> joint = assignMatches(P, H);
+        std::vector<int> before(H.size(), 0), after(H.size(), 0);
+        for (int j = 0; j < all.size(); j++)
+        {
+            if (L.labels[j] >= 0)
+                before[L.labels[j]]++;
+            if (joint[j] >= 0)
+                after[joint[j]]++;
+        }
+        std::vector<char> flagged(H.size());
+        bool incompatible = false;
+        for (size_t k = 0; k < H.size(); k++)
+        {
+            flagged[k] = after[k] < 0.5 * before[k] || after[k] < P.minInliers;
+            incompatible |= flagged[k] != 0;
+        }
+        int worst = -1;
+        if (incompatible && H.size() >= 4)
+        {
+            double best = -1;
+            for (size_t k = 0; k < H.size(); k++)
+            {
+                if (!flagged[k])
+                    continue;
+                const double agree = othersAgreeWithout(P, L, k);
+                if (agree > best)
+                {
+                    best = agree;
+                    worst = (int)k;
+                }
+            }
+        }
+        else if (incompatible && consistency.size() == H.size())
+            worst = (int)(std::max_element(consistency.begin(), consistency.end()) -
+                          consistency.begin());
+        else if (incompatible)  // no consistency reported: the plane keeping the least
+            for (size_t k = 0; k < H.size(); k++)
+                if (worst < 0 || after[k] * before[worst] < after[worst] * before[k])
+                    worst = (int)k;
+        if (worst < 0)
+        {
+            // Compatible: refine once more on the matches of the refined homographies.
+            PlaneLabelling R;
+            R.H = H;
+            R.labels = joint;
+            std::vector<Eigen::Matrix3d> H2 = H;
+            if (refineJointly(all, R, method, H2, &epipole, &haveEpipole))
+                R.labels = assignMatches(P, H2);
+            R.H = H2;
+            return R;
+        }
+        std::vector<Eigen::Matrix3d> rest = L.H;
+        rest.erase(rest.begin() + worst);
+        L = settleLabelling(P, rest);
+    }
+    return L;
+}
+
+}} // namespace multihomography::detail
+
+int findMultipleHomographies(InputArray srcPoints, InputArray dstPoints,
+                             OutputArrayOfArrays homographies, OutputArray labels,
+                             const MultipleHomographiesParams& params)
+{
+    using namespace multihomography::detail;
+    validateDiscoveryParams(params);
+    LabellingProblem P;
+    PlanePoints& all = P.all;
+    // No matches at all is the documented empty result, whatever the empty array's shape.
+    const Mat srcMat = srcPoints.getMat(), dstMat = dstPoints.getMat();
+    all.src = srcMat.empty() ? Eigen::Matrix2Xd(2, 0) : readPointArray(srcMat, "srcPoints");
+    all.dst = dstMat.empty() ? Eigen::Matrix2Xd(2, 0) : readPointArray(dstMat, "dstPoints");
+    if (all.src.cols() != all.dst.cols())
+        CV_Error_(Error::StsBadSize, ("dstPoints: expected as many points as srcPoints (%d), got "
+                                      "%d", (int)all.src.cols(), (int)all.dst.cols()));
+    const int n = all.size();
+
+    PlaneLabelling L;
+    L.labels.assign(n, -1);
+    if (n >= 4)
+    {
+        P.threshold = params.threshold;
+        P.minInliers = params.minInliers;
+        P.k = std::min(params.neighbors, n - 1);
+        P.neighbours = nearestNeighbours(all.src, P.k);
+        P.smoothness = params.spatialWeight;
+        const std::vector<Eigen::Matrix3d> proposals =
+            proposeHomographies(all, P.neighbours, P.k, params.proposals, (uint64_t)params.seed);
+        L = fitPlanes(P, proposals, params.maxPlanes);
+        Eigen::Vector3d epipole;
+        bool haveEpipole = false;
+        if (params.refineMethod != REFINE_HOMOGRAPHIES_DLT)
+            L = refineAndPrune(P, L, params.refineMethod, epipole, haveEpipole);
+        if (!haveEpipole && !L.H.empty())
+            haveEpipole = epipoleFromParallax(all, L.H[0], params.threshold, epipole);
+        if (haveEpipole)
+            assignByEpipolarGeometry(P, epipole, L);
+    }
+
+    const int K = (int)L.H.size();
+    if (homographies.needed())
+    {
+        homographies.create(K, 1, CV_64F);
+        for (int k = 0; k < K; k++)
+        {
+            const Vector9d h = vecRowMajor(L.H[k]).normalized();
+            const Eigen::Matrix3d E = unvecRowMajor(h / findHomographyScale(h));
+            Mat H;
+            eigen2cv(E, H);
+            homographies.create(3, 3, CV_64F, k, true);
+            H.copyTo(homographies.getMat(k));
+        }
+    }
+    if (labels.needed())
+        Mat(L.labels, true).copyTo(labels);
+    return K;
+}
+
+} // namespace cv

@@ -1,0 +1,59 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+#ifndef OPENCV_MULTIHOMOGRAPHY_PLANE_LABELLING_HPP
+#define OPENCV_MULTIHOMOGRAPHY_PLANE_LABELLING_HPP
+
+#include "plane_data.hpp"
+#include <Eigen/Core>
+
+namespace cv { namespace multihomography { namespace detail {
+
+//! A labelling of matches by planes: labels[j] indexes H, or -1 for an outlier.
+struct PlaneLabelling
+{
+    std::vector<Eigen::Matrix3d> H;
+    std::vector<int> labels;
+};
+
+//! The matches and the constants of the energy of findMultipleHomographies.
+struct LabellingProblem
+{
+    PlanePoints all;
+    double threshold;           //!< epsilon, pixels
+    int minInliers;             //!< fewest matches of a plane; lambda = minInliers / 2
+    int k;                      //!< neighbours per match
+    std::vector<int> neighbours; //!< k nearest neighbours of every match in the first view
+    double smoothness;          //!< weight w of the neighbourhood term
+};
+
+/** Cost of match j under H in the energy of findMultipleHomographies:
+\f$\min(d^2 / \epsilon^2, 1)\f$, d the symmetric transfer distance
+\f$\sqrt{(d(x', Hx)^2 + d(x, H^{-1}x')^2) / 2}\f$; 1 (an outlier's cost) when d is not finite. */
+double matchCost(const Eigen::Matrix3d& H, const Eigen::Matrix3d& Hinv, const Eigen::Vector2d& x,
+                 const Eigen::Vector2d& xp, double threshold);
+
+/** Each match to a plane, or -1 when no plane's cost is below 1: the plane minimizing
+\f$\mathrm{cost}(j, k) + w\, |\{m \in N(j) : l_m \ge 0, l_m \ne k\}| / |N(j)|\f$ among those
+of cost below 1, N(j) the match's nearest neighbours (iterated conditional modes from the
+least-cost labels, at most 10 sweeps). Outliers carry no neighbourhood cost: a gross outlier
+amid a plane's matches stays an outlier. */
+std::vector<int> assignMatches(const LabellingProblem& P, const std::vector<Eigen::Matrix3d>& H);
+
+/** Minimizes the energy
+\f[ E = \sum_j \mathrm{cost}(j, H_{l_j}) + \lambda K , \quad \lambda = minInliers / 2, \f]
+(an outlier costing 1) over at most maxPlanes planes: greedy addition of the proposal that lowers
+E most, assignment, least-squares re-estimation of every plane on its matches (normalized DLT),
+removal of planes with fewer than minInliers matches or whose removal lowers E, until the labels
+stop changing (at most 50 rounds). Planes come out ordered by decreasing size. */
+PlaneLabelling fitPlanes(const LabellingProblem& P, const std::vector<Eigen::Matrix3d>& proposals,
+                         int maxPlanes);
+
+//! The labelling with planes re-estimated on their matches, re-assigned, planes below minInliers
+//! removed, until the labels stop changing (at most 20 rounds); ordered by decreasing size.
+PlaneLabelling settleLabelling(const LabellingProblem& P, std::vector<Eigen::Matrix3d> H);
+
+}}} // namespace cv::multihomography::detail
+
+#endif

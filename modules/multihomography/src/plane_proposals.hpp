@@ -1,0 +1,39 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+#ifndef OPENCV_MULTIHOMOGRAPHY_PLANE_PROPOSALS_HPP
+#define OPENCV_MULTIHOMOGRAPHY_PLANE_PROPOSALS_HPP
+
+#include "plane_data.hpp"
+#include <Eigen/Core>
+#include <cstdint>
+
+namespace cv { namespace multihomography { namespace detail {
+
+//! The k nearest neighbours (excluding the point itself) of every column of `x`, nearest first,
+//! by a uniform grid search: neighbours[j * k + m]. Fewer than k + 1 points give all the others.
+std::vector<int> nearestNeighbours(const Eigen::Matrix2Xd& x, int k);
+
+//! The normalized-DLT homography (pixels, x' ~ H x) of the matches `idx` of `all`, least squares
+//! for more than 4. Returns false when the points do not determine it.
+bool fitHomography(const PlanePoints& all, const std::vector<int>& idx, Eigen::Matrix3d& H);
+
+/** True when 4 matches can come from a plane seen by two cameras in front of it: no three
+collinear in either view (a triangle area below `minArea` in the first, `minAreaDst` in the
+second) and every triple keeps or every triple flips its orientation (the sign of
+det[x_a, x_b, x_c] times that of its image). */
+bool minimalSampleValid(const PlanePoints& all, const int idx[4], double minArea,
+                        double minAreaDst);
+
+/** `count` proposals from 4-point samples: a random match and 3 of its k nearest neighbours in
+the first view (`neighbours`, as nearestNeighbours returns them) (xorshift generator seeded by `seed`, so the result is
+deterministic). Invalid samples (minimalSampleValid) are redrawn, at most 10 times per proposal;
+so fewer may be returned. */
+std::vector<Eigen::Matrix3d> proposeHomographies(const PlanePoints& all,
+                                                 const std::vector<int>& neighbours, int k,
+                                                 int count, uint64_t seed);
+
+}}} // namespace cv::multihomography::detail
+
+#endif
