@@ -9,9 +9,10 @@
 // leave-one-scene-out figure (each scene scored at the threshold that is best on the other 16),
 // so that choosing the threshold on the data is not mistaken for performance.
 //
-//   plane_discovery_study [--data=samples/data] [--scenes=neem,...] [--threshold=2.5[,3,...]]
+//   plane_discovery_study [--data=samples/data] [--scenes=neem,...] [--threshold=6[,3,...]]
 //                         [--refine=bundle|subspace|ml|dlt] [--proposals=1500]
-//                         [--min-inliers=10] [--seeds=1] [--csv=FILE]
+//                         [--min-inliers=15] [--spatial=0.5] [--seeds=1] [--csv=FILE]
+//                         [--confusion]
 
 #include "sample_common.hpp"
 
@@ -29,11 +30,12 @@ const char* const kKeys =
     "{help h       |          | print this message }"
     "{data         |          | the samples/data folder (found automatically by default) }"
     "{scenes       |          | comma-separated AdelaideRMF scenes (default: all 17) }"
-    "{threshold    | 2.5      | inlier threshold(s) in pixels, comma-separated }"
+    "{threshold    |          | inlier threshold(s) in pixels, comma-separated (default: the "
+    "params' default) }"
     "{refine       | bundle   | final estimator: bundle, subspace, ml or dlt (no joint step) }"
-    "{proposals    | 1500     | 4-point proposals per scene }"
-    "{min-inliers  | 10       | fewest points per plane }"
-    "{spatial      | 0.5      | weight of the neighbourhood term (params.spatialWeight) }"
+    "{proposals    |          | 4-point proposals per scene (default: the params' default) }"
+    "{min-inliers  |          | fewest points per plane (default: the params' default) }"
+    "{spatial      |          | weight of the neighbourhood term (default: the params') }"
     "{seeds        | 1        | runs per scene with seeds 0..seeds-1 (figures are their mean) }"
     "{csv          |          | write scene,threshold,seed,planes,found,error,ms rows here }"
     "{confusion    |          | print each scene's table of true label x found label }";
@@ -110,9 +112,17 @@ int main(int argc, char** argv)
     const std::string scenesArg = parser.get<std::string>("scenes");
     const std::string thresholdArg = parser.get<std::string>("threshold");
     const std::string refineArg = parser.get<std::string>("refine");
-    const int proposals = parser.get<int>("proposals");
-    const int minInliers = parser.get<int>("min-inliers");
-    const double spatial = parser.get<double>("spatial");
+    cv::MultipleHomographiesParams params;
+    if (!thresholdArg.empty())
+        params.threshold = -1;  // parsed below, as a list
+    if (parser.has("proposals"))
+        params.proposals = parser.get<int>("proposals");
+    if (parser.has("min-inliers"))
+        params.minInliers = parser.get<int>("min-inliers");
+    if (parser.has("spatial"))
+        params.spatialWeight = parser.get<double>("spatial");
+    const int proposals = params.proposals, minInliers = params.minInliers;
+    const double spatial = params.spatialWeight;
     const int seeds = parser.get<int>("seeds");
     const std::string csvPath = parser.get<std::string>("csv");
     const bool confusion = parser.has("confusion");
@@ -128,6 +138,8 @@ int main(int argc, char** argv)
         std::vector<double> thresholds;
         for (const std::string& t : splitList(thresholdArg))
             thresholds.push_back(std::stod(t));
+        if (thresholdArg.empty())
+            thresholds.push_back(params.threshold);
         if (thresholds.empty())
             throw std::runtime_error("--threshold: expected at least one value");
         const fs::path data = dataArg.empty() ? findDataFolder(argv[0]) : fs::path(dataArg);
@@ -155,11 +167,7 @@ int main(int argc, char** argv)
             csv << "scene,threshold,seed,planes,found,error,ms\n";
         }
 
-        cv::MultipleHomographiesParams params;
         params.refineMethod = refineMethod(refineArg);
-        params.proposals = proposals;
-        params.minInliers = minInliers;
-        params.spatialWeight = spatial;
         // runs[t][s]: scene s at threshold t, averaged over the seeds.
         std::vector<std::vector<Run> > runs(thresholds.size(), std::vector<Run>(scenes.size()));
         for (size_t t = 0; t < thresholds.size(); t++)

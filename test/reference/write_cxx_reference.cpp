@@ -149,5 +149,23 @@ int main(int argc, char** argv)
     p.independentIfRejected = true;
     writeCase(fs, "bundle_rejected_fallback", sc.srcPoints, sc.dstPoints, p, true);
     fs << "]";
+
+    // findMultipleHomographies on the 5-plane scene's matches in one set, seed 3, threshold 3.
+    Mat src, dst;
+    for (size_t k = 0; k < sc5.srcPoints.size(); k++)
+    {
+        src.push_back(sc5.srcPoints[k]);
+        dst.push_back(sc5.dstPoints[k]);
+    }
+    MultipleHomographiesParams mp;
+    mp.threshold = 3;
+    mp.seed = 3;
+    std::vector<Mat> H;
+    Mat labels;
+    const int found = findMultipleHomographies(src, dst, H, labels, mp);
+    fs << "discovery" << "{" << "threshold" << mp.threshold << "seed" << mp.seed << "src" << src
+       << "dst" << dst << "found" << found << "labels" << labels;
+    writeMats(fs, "homographies", H);
+    fs << "}";
     return 0;
 }

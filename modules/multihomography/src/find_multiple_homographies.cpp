@@ -265,6 +265,7 @@ int findMultipleHomographies(InputArray srcPoints, InputArray dstPoints,
             haveEpipole = epipoleFromParallax(all, L.H[0], params.threshold, epipole);
         if (haveEpipole)
             assignByEpipolarGeometry(P, epipole, L);
+        L = ordered(L.H, L.labels);
     }
 
     const int K = (int)L.H.size();

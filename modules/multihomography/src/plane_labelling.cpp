@@ -140,8 +140,7 @@ static void refitPlanes(const PlanePoints& all, const std::vector<int>& labels, 
     H.swap(kept);
 }
 
-// Planes by decreasing number of matches; labels renumbered accordingly.
-static PlaneLabelling ordered(const std::vector<Eigen::Matrix3d>& H, const std::vector<int>& labels)
+PlaneLabelling ordered(const std::vector<Eigen::Matrix3d>& H, const std::vector<int>& labels)
 {
     std::vector<int> count(H.size(), 0);
     for (int l : labels)

@@ -41,6 +41,9 @@ least-cost labels, at most 10 sweeps). Outliers carry no neighbourhood cost: a g
 amid a plane's matches stays an outlier. */
 std::vector<int> assignMatches(const LabellingProblem& P, const std::vector<Eigen::Matrix3d>& H);
 
+//! Planes by decreasing number of matches, labels renumbered accordingly.
+PlaneLabelling ordered(const std::vector<Eigen::Matrix3d>& H, const std::vector<int>& labels);
+
 /** Minimizes the energy
 \f[ E = \sum_j \mathrm{cost}(j, H_{l_j}) + \lambda K , \quad \lambda = minInliers / 2, \f]
 (an outlier costing 1) over at most maxPlanes planes: greedy addition of the proposal that lowers

@@ -855,3 +855,87 @@ def test_matches_cxx_reference():
 
 if __name__ == "__main__":
     sys.exit(pytest.main([__file__, "-v"] + sys.argv[1:]))
+
+
+# ----------------------------------------------------------------------------- plane discovery
+
+
+def _discovery_scene(seed=5, n_outliers=60):
+    """The planes of make_scene (60 points each) in one shuffled set, plus uniform false matches;
+    labels: plane index, -1 for the false matches."""
+    src, dst = make_scene(seed=seed, n_points=60)[:2]
+    rng = np.random.default_rng(seed)
+    lo, hi = np.vstack(src).min(0), np.vstack(src).max(0)
+    fake = rng.uniform(lo, hi, (n_outliers, 2)), rng.uniform(lo, hi, (n_outliers, 2))
+    all_src = np.vstack(list(src) + [fake[0]])
+    all_dst = np.vstack(list(dst) + [fake[1]])
+    labels = np.concatenate([np.full(len(s), k) for k, s in enumerate(src)] +
+                            [np.full(n_outliers, -1)]).astype(np.int32)
+    order = rng.permutation(len(labels))
+    return all_src[order], all_dst[order], labels[order]
+
+
+def test_multiple_homographies_params():
+    p = cv.MultipleHomographiesParams()
+    assert (p.threshold, p.maxPlanes, p.minInliers, p.proposals, p.neighbors) == (6.0, 8, 15,
+                                                                                  1500, 10)
+    assert p.spatialWeight == 0.5 and p.seed == 0
+    assert p.refineMethod == cv.REFINE_HOMOGRAPHIES_BUNDLE
+    p.threshold, p.refineMethod = 2.5, cv.REFINE_HOMOGRAPHIES_DLT
+    assert (p.threshold, p.refineMethod) == (2.5, cv.REFINE_HOMOGRAPHIES_DLT)
+
+
+def test_find_multiple_homographies():
+    src, dst, truth = _discovery_scene()
+    p = cv.MultipleHomographiesParams()
+    p.threshold = 2.0
+    found, Hs, labels = cv.findMultipleHomographies(src, dst, params=p)
+    assert found == 3
+    check_homographies(Hs, 3)
+    assert labels.dtype == np.int32 and labels.reshape(-1).shape == (len(src),)
+    err = cv.labelMisclassification(labels, truth)
+    assert err < 0.05
+    # float32 and (N, 1, 2) inputs, as findHomography takes them
+    found32, _, labels32 = cv.findMultipleHomographies(src.astype(np.float32).reshape(-1, 1, 2),
+                                                       dst.astype(np.float32).reshape(-1, 1, 2),
+                                                       params=p)
+    assert found32 == 3
+    assert cv.labelMisclassification(labels32, labels) < 0.02
+
+
+def test_find_multiple_homographies_bad_input():
+    src, dst, _ = _discovery_scene()
+    with pytest.raises(cv.error, match="dstPoints"):
+        cv.findMultipleHomographies(src, dst[:10])
+    bad = src.copy()
+    bad[3, 0] = np.nan
+    with pytest.raises(cv.error, match="srcPoints"):
+        cv.findMultipleHomographies(bad, dst)
+    p = cv.MultipleHomographiesParams()
+    p.minInliers = 2
+    with pytest.raises(cv.error, match="params.minInliers"):
+        cv.findMultipleHomographies(src, dst, params=p)
+    found, Hs, labels = cv.findMultipleHomographies(src[:3], dst[:3])
+    assert found == 0 and len(Hs) == 0 and np.all(labels == -1)
+
+
+def test_label_misclassification():
+    truth = np.array([0, 0, 1, 1, 1, 2, 2, 0], np.int32)
+    assert cv.labelMisclassification(np.array([-1, -1, 5, 5, 5, 3, 3, -1], np.int32), truth) == 0
+    assert cv.labelMisclassification(np.array([-1, -1, 5, 5, 3, 3, 3, -1], np.int32),
+                                     truth) == pytest.approx(1 / 8)
+    with pytest.raises(cv.error, match="groundTruth"):
+        cv.labelMisclassification(truth, truth[:5])
+
+
+def test_find_multiple_homographies_matches_cxx_reference():
+    fs, _ = _load_reference()
+    d = fs.getNode("discovery")
+    assert not d.empty(), "the C++ reference has no 'discovery' section"
+    p = cv.MultipleHomographiesParams()
+    p.threshold, p.seed = d.getNode("threshold").real(), int(d.getNode("seed").real())
+    found, Hs, labels = cv.findMultipleHomographies(d.getNode("src").mat(), d.getNode("dst").mat(),
+                                                    params=p)
+    assert found == int(d.getNode("found").real())
+    assert np.array_equal(labels.reshape(-1), d.getNode("labels").mat().reshape(-1))
+    assert_homographies_equal(Hs, _read_mats(d.getNode("homographies")), 1e-12, "discovery")
