@@ -450,18 +450,25 @@ params.threshold and \f$d\f$ the symmetric transfer distance; the assignment add
 neighbourhood term (params.spatialWeight) between plane labels. Planes are proposed by
 4-point samples of spatial neighbours; a greedy step adds the proposal that lowers \f$E\f$ most,
 then assignment, least-squares re-estimation (normalized DLT), removal of a plane whose removal
-lowers \f$E\f$ and further greedy additions alternate until the labels stop changing. With two or
+lowers \f$E\f$, the merge of two planes into one refitted plane when that lowers \f$E\f$ and
+further greedy additions alternate until the labels stop changing. With two or
 more planes the homographies are then refined jointly by refineHomographies
 (params.refineMethod), so that they share one camera motion, i.e. one fundamental matrix
 \f$F \sim [e']_\times \mathcal{H}_k\f$ for every k, and the matches are re-assigned to the
 refined homographies. A plane that keeps fewer than half its points under its refined homography
-is incompatible with the motion of the others (a spurious plane, or a moving object): it is
-removed, its points are re-assigned, and the refinement runs again. Last, the epipole of the
+is incompatible with the shared motion (a spurious plane, or a moving object). One plane is
+then removed, the others' points are re-assigned, and the refinement runs again: with 4 or
+more planes the flagged plane without which the others agree best under their own joint motion,
+with 2 or 3 the one of largest RefineHomographiesReport::planeConsistency. Last, the epipole of the
 shared motion (of the refinement, or for one plane from its parallax, \f$F = [e']_\times
 \mathcal{H}\f$) recovers outliers that lie within 3 \f$\epsilon\f$ of a plane's homography and
 within \f$\epsilon / 2\f$ of its epipolar line, with most of their neighbours on that plane:
 relief and lens distortion move a plane's matches along the epipolar lines, false matches
 rarely stay on them.
+
+The proposals come from spatial neighbours: each plane must occupy its own region of the first
+image, as real surfaces do. Planes whose matches are interleaved over the same region (e.g.
+synthetic planes drawn over the whole image) are not found.
 
 @note Fewer than 4 matches, or no plane with params.minInliers points, give 0 planes and all
 labels -1. Unequal counts, NaN/Inf coordinates, wrong types and invalid parameters raise

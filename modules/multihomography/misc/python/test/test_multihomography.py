@@ -861,9 +861,14 @@ if __name__ == "__main__":
 
 
 def _discovery_scene(seed=5, n_outliers=60):
-    """The planes of make_scene (60 points each) in one shuffled set, plus uniform false matches;
-    labels: plane index, -1 for the false matches."""
-    src, dst = make_scene(seed=seed, n_points=60)[:2]
+    """The planes of make_scene in one shuffled set, plus uniform false matches; labels: plane
+    index, -1 for the false matches. make_scene spreads every plane over the whole image; here
+    plane k keeps its points in the k-th vertical third (about 60), as real planes occupy their
+    own image regions (the proposals come from spatial neighbours)."""
+    src, dst = make_scene(seed=seed, n_points=180)[:2]
+    bands = [(40 + 187 * k <= s[:, 0]) & (s[:, 0] < 227 + 187 * k) for k, s in enumerate(src)]
+    src = [s[b] for s, b in zip(src, bands)]
+    dst = [d[b] for d, b in zip(dst, bands)]
     rng = np.random.default_rng(seed)
     lo, hi = np.vstack(src).min(0), np.vstack(src).max(0)
     fake = rng.uniform(lo, hi, (n_outliers, 2)), rng.uniform(lo, hi, (n_outliers, 2))
