@@ -364,13 +364,77 @@ inline void decodeFuzzCase(const uint8_t* data, size_t size, FuzzCase& c)
     }
 }
 
+//! All planes' points as one N x 1 CV_64FC2 set (empty when some set is not a point array).
+inline cv::Mat concatenatedPoints(const std::vector<cv::Mat>& sets)
+{
+    cv::Mat all(0, 1, CV_64FC2);
+    for (const cv::Mat& m : sets)
+    {
+        const int n = m.checkVector(2);
+        if (n < 0 || (m.depth() != CV_32F && m.depth() != CV_64F))
+            return cv::Mat();
+        cv::Mat m64;
+        m.reshape(2, n).convertTo(m64, CV_64F);
+        all.push_back(m64);
+    }
+    return all;
+}
+
+//! cv::findMultipleHomographies on the decoded planes' points in one set, with parameters taken
+//! from the decoded ones (invalid values included): "" when it raises cv::Exception or returns
+//! K planes, K finite 3x3 CV_64F homographies and N labels in [-1, K), else what went wrong.
+inline std::string checkDiscovery(const FuzzCase& c, size_t size)
+{
+    const cv::Mat src = concatenatedPoints(c.src), dst = concatenatedPoints(c.dst);
+    if (src.rows > 1000)
+        return "";  // the 10^5-point mode: seconds per call under ASan, nothing new to find
+    cv::MultipleHomographiesParams p;
+    p.threshold = c.params.inlierThreshold;
+    p.maxPlanes = std::min(1 + c.numPlanes, 4);  // few planes and proposals: the replay of the
+                                                // corpus under ASan must stay within minutes
+    p.refineMethod = c.params.method;
+    p.proposals = 50;
+    p.seed = (int)size;
+    std::vector<cv::Mat> H;
+    cv::Mat labels;
+    int found = 0;
+    try
+    {
+        found = cv::findMultipleHomographies(src, dst, H, labels, p);
+    }
+    catch (const cv::Exception&)
+    {
+        return "";
+    }
+    catch (const std::exception& e)
+    {
+        return std::string("findMultipleHomographies: unexpected exception: ") + e.what();
+    }
+    const std::string where = "findMultipleHomographies: ";
+    if (found < 0 || found > p.maxPlanes || (int)H.size() != found)
+        return where + std::to_string(found) + " planes, " + std::to_string(H.size()) +
+               " homographies";
+    for (const cv::Mat& h : H)
+        if (h.rows != 3 || h.cols != 3 || h.type() != CV_64F || !cv::checkRange(h))
+            return where + "a homography is not a finite 3x3 CV_64F matrix";
+    if (labels.type() != CV_32S || (int)labels.total() != src.rows)
+        return where + "labels are not one CV_32S per match";
+    for (size_t j = 0; j < labels.total(); j++)
+        if (labels.at<int>((int)j) < -1 || labels.at<int>((int)j) >= found)
+            return where + "label out of range";
+    return "";
+}
+
 //! Runs the call decoded from data; returns "" when the outcome is acceptable (a cv::Exception,
 //! or a normal return with one finite 3x3 CV_64F homography per plane and a consistent report),
-//! else what went wrong.
+//! and checkDiscovery accepts the discovery on the same points, else what went wrong.
 inline std::string checkFuzzInput(const uint8_t* data, size_t size)
 {
     FuzzCase c;
     decodeFuzzCase(data, size, c);
+    const std::string discovery = checkDiscovery(c, size);
+    if (!discovery.empty())
+        return discovery;
     std::vector<cv::Mat> H;
     cv::RefineHomographiesReport report;
     double rms = 0;

@@ -283,7 +283,11 @@ int findMultipleHomographies(InputArray srcPoints, InputArray dstPoints,
         }
     }
     if (labels.needed())
-        Mat(L.labels, true).copyTo(labels);
+    {
+        labels.create(n, 1, CV_32S);
+        if (n > 0)
+            Mat(L.labels, true).copyTo(labels.getMat());
+    }
     return K;
 }
 

@@ -40,18 +40,30 @@ std::vector<int> nearestNeighbours(const Eigen::Matrix2Xd& x, int k)
         const int cx = cellOf(j, 0, gx), cy = cellOf(j, 1, gy);
         cand.clear();
         // Rings of cells until k candidates are found and the ring lies beyond the k-th.
+        const auto visit = [&](int xx, int yy) {
+            for (int m : grid[(size_t)yy * gx + xx])
+                if (m != j)
+                    cand.push_back(std::make_pair((x.col(m) - x.col(j)).squaredNorm(), m));
+        };
         for (int r = 0;; r++)
         {
-            for (int yy = cy - r; yy <= cy + r; yy++)
-                for (int xx = cx - r; xx <= cx + r; xx++)
+            // The cells of ring r inside the grid only: O(gx + gy) per ring at most, also for a
+            // long thin grid (degenerate coordinates).
+            const int x0 = std::max(0, cx - r), x1 = std::min(gx - 1, cx + r);
+            const int y0 = std::max(0, cy - r), y1 = std::min(gy - 1, cy + r);
+            for (int yy = y0; yy <= y1; yy++)
+            {
+                if (yy == cy - r || yy == cy + r)
+                    for (int xx = x0; xx <= x1; xx++)
+                        visit(xx, yy);
+                else
                 {
-                    if (yy < 0 || yy >= gy || xx < 0 || xx >= gx ||
-                        (std::abs(yy - cy) != r && std::abs(xx - cx) != r))
-                        continue;
-                    for (int m : grid[(size_t)yy * gx + xx])
-                        if (m != j)
-                            cand.push_back(std::make_pair((x.col(m) - x.col(j)).squaredNorm(), m));
+                    if (cx - r >= 0)
+                        visit(cx - r, yy);
+                    if (r > 0 && cx + r < gx)
+                        visit(cx + r, yy);
                 }
+            }
             const bool covered = r >= std::max(gx, gy);
             if ((int)cand.size() >= k || covered)
             {
