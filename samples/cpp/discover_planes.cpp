@@ -21,7 +21,6 @@
 #include <chrono>
 #include <iomanip>
 #include <iostream>
-#include <map>
 
 namespace {
 
@@ -38,18 +37,6 @@ const char* const kKeys =
     "{threshold | 6      | inlier threshold in pixels (MultipleHomographiesParams) }"
     "{refine    | bundle | bundle, subspace, ml or dlt (no shared motion) }"
     "{out       |        | folder of the pictures (default build/sample-output) }";
-
-int refineMethod(const std::string& name)
-{
-    const std::map<std::string, int> m = {{"bundle", cv::REFINE_HOMOGRAPHIES_BUNDLE},
-                                          {"subspace", cv::REFINE_HOMOGRAPHIES_SUBSPACE},
-                                          {"ml", cv::REFINE_HOMOGRAPHIES_ML},
-                                          {"dlt", cv::REFINE_HOMOGRAPHIES_DLT}};
-    const auto it = m.find(lower(name));
-    if (it == m.end())
-        throw std::runtime_error("--refine: expected bundle, subspace, ml or dlt, got " + name);
-    return it->second;
-}
 
 //! Matches passing the ratio test, as N x 2 CV_64F point arrays.
 void matchFeatures(const Views& v, const std::string& kind, double ratio, Mat& src, Mat& dst)
@@ -143,7 +130,7 @@ int main(int argc, char** argv)
         matchFeatures(v, features, ratio, src, dst);
         cv::MultipleHomographiesParams params;
         params.threshold = threshold;
-        params.refineMethod = refineMethod(refineArg);
+        params.refineMethod = refineMethodNamed(refineArg);
         std::vector<Mat> H;
         Mat labels;
         const auto t0 = std::chrono::steady_clock::now();

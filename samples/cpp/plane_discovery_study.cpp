@@ -20,7 +20,6 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
-#include <map>
 
 namespace {
 
@@ -52,18 +51,6 @@ struct Run
     double error = 0, ms = 0, found = 0;
     double outliersKept = 0, inliersLost = 0;  // labelled outliers put on a plane, and back
 };
-
-int refineMethod(const std::string& name)
-{
-    const std::map<std::string, int> m = {{"bundle", cv::REFINE_HOMOGRAPHIES_BUNDLE},
-                                          {"subspace", cv::REFINE_HOMOGRAPHIES_SUBSPACE},
-                                          {"ml", cv::REFINE_HOMOGRAPHIES_ML},
-                                          {"dlt", cv::REFINE_HOMOGRAPHIES_DLT}};
-    const auto it = m.find(lower(name));
-    if (it == m.end())
-        throw std::runtime_error("--refine: expected bundle, subspace, ml or dlt, got " + name);
-    return it->second;
-}
 
 double median(std::vector<double> v)
 {
@@ -167,7 +154,7 @@ int main(int argc, char** argv)
             csv << "scene,threshold,seed,planes,found,error,ms\n";
         }
 
-        params.refineMethod = refineMethod(refineArg);
+        params.refineMethod = refineMethodNamed(refineArg);
         // runs[t][s]: scene s at threshold t, averaged over the seeds.
         std::vector<std::vector<Run> > runs(thresholds.size(), std::vector<Run>(scenes.size()));
         for (size_t t = 0; t < thresholds.size(); t++)

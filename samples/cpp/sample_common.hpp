@@ -172,6 +172,22 @@ inline std::string lower(std::string s)
     return s;
 }
 
+//! The cv::RefineHomographiesMethod named bundle, subspace, ml or dlt (case-insensitive), for the
+//! --refine option of the discovery samples.
+inline int refineMethodNamed(const std::string& name)
+{
+    const std::string n = lower(name);
+    if (n == "bundle")
+        return cv::REFINE_HOMOGRAPHIES_BUNDLE;
+    if (n == "subspace")
+        return cv::REFINE_HOMOGRAPHIES_SUBSPACE;
+    if (n == "ml")
+        return cv::REFINE_HOMOGRAPHIES_ML;
+    if (n == "dlt")
+        return cv::REFINE_HOMOGRAPHIES_DLT;
+    throw std::runtime_error("--refine: expected bundle, subspace, ml or dlt, got " + name);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Data
 

@@ -5,7 +5,6 @@
 #include "precomp.hpp"
 #include "plane_parallax.hpp"
 #include "plane_proposals.hpp"
-#include "normalization.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -85,49 +84,6 @@ bool epipoleFromParallax(const PlanePoints& all, const Eigen::Matrix3d& H, doubl
         }
     }
     return bestSupport >= 8;
-}
-
-double fractionOnMotion(const PlanePoints& all, const std::vector<int>& members,
-                        const Eigen::Matrix3d& Href, const Eigen::Vector3d& epipole,
-                        double threshold)
-{
-    if (members.empty())
-        return 0;
-    // In Hartley-normalized coordinates of the members (x_n = T x, x'_n = T' x'), where the
-    // algebraic error is well conditioned: H_n = T' H T^-1, e'_n = T' e'.
-    PlanePoints p;
-    p.src.resize(2, members.size());
-    p.dst.resize(2, members.size());
-    for (size_t m = 0; m < members.size(); m++)
-    {
-        p.src.col(m) = all.src.col(members[m]);
-        p.dst.col(m) = all.dst.col(members[m]);
-    }
-    Eigen::Matrix3d T, Tp;
-    if (!normalizingTransform({&p.src}, T) || !normalizingTransform({&p.dst}, Tp))
-        return 0;
-    Eigen::Matrix3d Hn = Tp * Href * T.inverse();
-    Hn /= Hn.norm();
-    const Eigen::Vector3d en = (Tp * epipole).normalized();
-    Eigen::MatrixXd A(3 * members.size(), 3);
-    Eigen::VectorXd b(3 * members.size());
-    for (size_t m = 0; m < members.size(); m++)
-    {
-        const Eigen::Vector3d x = (T * p.src.col(m).homogeneous()).eval();
-        const Eigen::Vector3d xp = (Tp * p.dst.col(m).homogeneous()).eval();
-        A.block<3, 3>(3 * m, 0) = xp.cross(en) * x.transpose();
-        b.segment<3>(3 * m) = -xp.cross(Hn * x);
-    }
-    const Eigen::Vector3d w = A.colPivHouseholderQr().solve(b);
-    const Eigen::Matrix3d H = Tp.inverse() * (Hn + en * w.transpose()) * T;
-    if (!H.allFinite())
-        return 0;
-    const Eigen::Matrix3d Hinv = H.inverse();
-    int kept = 0;
-    for (int j : members)
-        kept += 0.5 * symmetricTransfer2(H, Hinv, all.src.col(j), all.dst.col(j)) <
-                threshold * threshold;
-    return (double)kept / (double)members.size();
 }
 
 int assignByEpipolarGeometry(const LabellingProblem& P, const Eigen::Vector3d& epipole,

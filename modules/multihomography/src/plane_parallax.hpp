@@ -18,15 +18,6 @@ when fewer than 8 matches support the best e'. */
 bool epipoleFromParallax(const PlanePoints& all, const Eigen::Matrix3d& H, double threshold,
                          Eigen::Vector3d& epipole);
 
-/** The homography of the motion (H_ref, e') that best explains the matches `members`:
-\f$H = H_{ref} + e' w^T\f$ with w minimizing the algebraic error
-\f$\sum_j \| x'_j \times (H_{ref} x_j + e' w^T x_j) \|^2\f$ (linear, 3 unknowns). Every plane seen
-with the motion of H_ref has such a homography @cite HartleyZisserman2003 (Result 13.3). Returns
-the fraction of `members` within `threshold` (symmetric transfer) of it. */
-double fractionOnMotion(const PlanePoints& all, const std::vector<int>& members,
-                        const Eigen::Matrix3d& Href, const Eigen::Vector3d& epipole,
-                        double threshold);
-
 /** Matches labelled outliers that the shared epipolar geometry places on a plane: within
 3 `threshold` of H_k x (symmetric transfer), within threshold / 2 of the epipolar line
 \f$[e']_\times H_k x\f$, and with most of their nearest neighbours (first view) on
