@@ -47,8 +47,9 @@ static void validateDiscoveryParams(const MultipleHomographiesParams& p)
     if (!(p.spatialWeight >= 0) || !std::isfinite(p.spatialWeight))
         CV_Error_(Error::StsBadArg, ("params.spatialWeight: expected a finite weight >= 0, got "
                                      "%g", p.spatialWeight));
-    if (p.refineMethod != REFINE_HOMOGRAPHIES_DLT && p.refineMethod != REFINE_HOMOGRAPHIES_SUBSPACE &&
-        p.refineMethod != REFINE_HOMOGRAPHIES_BUNDLE && p.refineMethod != REFINE_HOMOGRAPHIES_ML)
+    const int m = p.refineMethod;
+    if (m != REFINE_HOMOGRAPHIES_DLT && m != REFINE_HOMOGRAPHIES_SUBSPACE &&
+        m != REFINE_HOMOGRAPHIES_BUNDLE && m != REFINE_HOMOGRAPHIES_ML)
         CV_Error_(Error::StsBadArg, ("params.refineMethod: expected REFINE_HOMOGRAPHIES_DLT (0), "
                                      "_SUBSPACE (2), _BUNDLE (3) or _ML (4), got %d",
                                      p.refineMethod));
@@ -152,8 +153,9 @@ static double othersAgreeWithout(const LabellingProblem& P, const PlaneLabelling
 at least half of its matches (and minInliers) under its refined homography. Otherwise one plane
 is removed, the others are settled again on their own homographies, and the refinement is
 repeated. With 4 or more planes the removed plane is, among those that lost their matches, the
-one without which the others agree best under their joint motion (othersAgreeWithout: from 3 or more planes that motion is well
-determined); with 3 or 2 planes, whose epipole is poorly determined without one of them, the
+one without which the others agree best under their joint motion (othersAgreeWithout: from 3
+or more planes that motion is well determined); with 3 or 2 planes, whose epipole is poorly
+determined without one of them, the
 plane that the joint motion fits worst (largest RefineHomographiesReport::planeConsistency, its
 misfit relative to its own noise). The final matches are those of the refined homographies,
 refined once more on them. */

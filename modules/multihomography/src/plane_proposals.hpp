@@ -27,8 +27,8 @@ bool minimalSampleValid(const PlanePoints& all, const int idx[4], double minArea
                         double minAreaDst);
 
 /** `count` proposals from 4-point samples: a random match and 3 of its k nearest neighbours in
-the first view (`neighbours`, as nearestNeighbours returns them) (xorshift generator seeded by `seed`, so the result is
-deterministic). Invalid samples (minimalSampleValid) are redrawn, at most 10 times per proposal;
+the first view (`neighbours`, as nearestNeighbours returns them), drawn by a xorshift generator
+seeded by `seed`, so the result is deterministic. Invalid samples (minimalSampleValid) are redrawn, at most 10 times per proposal;
 so fewer may be returned. */
 std::vector<Eigen::Matrix3d> proposeHomographies(const PlanePoints& all,
                                                  const std::vector<int>& neighbours, int k,

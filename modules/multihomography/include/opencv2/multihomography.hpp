@@ -434,8 +434,9 @@ struct CV_EXPORTS_W_SIMPLE MultipleHomographiesParams
 @param srcPoints Matches in the first view: an Nx2 or Nx1x2 CV_32F/CV_64F array or a
 std::vector<Point2f> / std::vector<Point2d>.
 @param dstPoints The corresponding points of the second view, same layout and count.
-@param homographies Output: one 3x3 CV_64F homography per plane found, \f$x' \sim \mathcal{H}_k x\f$,
-ordered by decreasing number of points, scaled as refineHomographies does.
+@param homographies Output: one 3x3 CV_64F homography per plane found,
+\f$x' \sim \mathcal{H}_k x\f$, ordered by decreasing number of points, scaled as
+refineHomographies does.
 @param labels Output: Nx1 CV_32S, the plane index k of each match (into `homographies`) or -1 for
 an outlier (a false match, or a match on no plane found).
 @param params see MultipleHomographiesParams.
@@ -443,8 +444,8 @@ an outlier (a false match, or a match on no plane found).
 all -1 and `homographies` empty).
 
 The planes are found by minimizing an energy of the labelling (@cite Isack2012):
-\f[ E(L, \{\mathcal{H}_k\}) = \sum_j \min\left(\frac{d^2(j, \mathcal{H}_{l_j})}{\epsilon^2}, 1\right)
-    + \lambda\, |\{k\}| , \f]
+\f[ E(L, \{\mathcal{H}_k\}) = \sum_j
+    \min\left(\frac{d^2(j, \mathcal{H}_{l_j})}{\epsilon^2}, 1\right) + \lambda\, |\{k\}| , \f]
 an outlier costing 1, each plane \f$\lambda = \f$ params.minInliers / 2, \f$\epsilon\f$ =
 params.threshold and \f$d\f$ the symmetric transfer distance; the assignment adds a
 neighbourhood term (params.spatialWeight) between plane labels. Planes are proposed by
