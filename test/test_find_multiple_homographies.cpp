@@ -15,6 +15,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -267,30 +269,26 @@ TEST(MultiHomography_FindMultiple, bad_input)
     expectError(nan, m.dst, def, "srcPoints");
     expectError(Mat(10, 3, CV_64F, Scalar(1)), m.dst, def, "srcPoints");
     expectError(Mat(10, 2, CV_8U, Scalar(1)), m.dst, def, "srcPoints");
-    MultipleHomographiesParams p;
-    p.threshold = 0;
-    expectError(m.src, m.dst, p, "params.threshold");
-    p = def;
-    p.threshold = std::numeric_limits<double>::infinity();
-    expectError(m.src, m.dst, p, "params.threshold");
-    p = def;
-    p.maxPlanes = 0;
-    expectError(m.src, m.dst, p, "params.maxPlanes");
-    p = def;
-    p.minInliers = 3;
-    expectError(m.src, m.dst, p, "params.minInliers");
-    p = def;
-    p.proposals = 0;
-    expectError(m.src, m.dst, p, "params.proposals");
-    p = def;
-    p.neighbors = 2;
-    expectError(m.src, m.dst, p, "params.neighbors");
-    p = def;
-    p.spatialWeight = -1;
-    expectError(m.src, m.dst, p, "params.spatialWeight");
-    p = def;
-    p.refineMethod = REFINE_HOMOGRAPHIES_RANK4;
-    expectError(m.src, m.dst, p, "params.refineMethod");
+    // Each invalid field on its own, the others at their defaults.
+    const std::vector<std::pair<std::function<void(MultipleHomographiesParams&)>, const char*> >
+        badParams = {
+            {[](MultipleHomographiesParams& q) { q.threshold = 0; }, "params.threshold"},
+            {[](MultipleHomographiesParams& q) {
+                 q.threshold = std::numeric_limits<double>::infinity();
+             }, "params.threshold"},
+            {[](MultipleHomographiesParams& q) { q.maxPlanes = 0; }, "params.maxPlanes"},
+            {[](MultipleHomographiesParams& q) { q.minInliers = 3; }, "params.minInliers"},
+            {[](MultipleHomographiesParams& q) { q.proposals = 0; }, "params.proposals"},
+            {[](MultipleHomographiesParams& q) { q.neighbors = 2; }, "params.neighbors"},
+            {[](MultipleHomographiesParams& q) { q.spatialWeight = -1; }, "params.spatialWeight"},
+            {[](MultipleHomographiesParams& q) { q.refineMethod = REFINE_HOMOGRAPHIES_RANK4; },
+             "params.refineMethod"}};
+    for (const auto& bad : badParams)
+    {
+        MultipleHomographiesParams p;
+        bad.first(p);
+        expectError(m.src, m.dst, p, bad.second);
+    }
 
     // Documented empty results: no points, fewer than 4, all identical.
     for (int count : {0, 3})
