@@ -62,10 +62,12 @@ for name in (sysconfig.get_config_var("LDLIBRARY"), sysconfig.get_config_var("LI
 print(os.path.join(libdir, sysconfig.get_config_var("LDLIBRARY") or "libpython3.so"))
 EOF
 )
-if ! "$PYTHON_EXE" -c 'import numpy' 2>/dev/null; then
-    log "installing numpy with pip"
-    "$PYTHON_EXE" -m pip install --quiet numpy
-fi
+# numpy (for the build and at run time) and pytest, pinned and hash-checked; a no-op when the
+# interpreter already has exactly these versions.
+log "installing scripts/python-requirements.txt (pinned, hash-checked) for $PYTHON_EXE"
+"$PYTHON_EXE" -m pip install --quiet --disable-pip-version-check --root-user-action=ignore \
+    --require-hashes -r "$SCRIPT_DIR/python-requirements.txt"
+"$PYTHON_EXE" -c 'import numpy, pytest' || die "numpy/pytest missing after the pinned install"
 NUMPY_INCLUDE=$("$PYTHON_EXE" -c 'import numpy; print(numpy.get_include())')
 
 # ---------------------------------------------------------------- OpenCV sources
@@ -82,9 +84,25 @@ flock 9    # one download/extraction at a time per cache folder
 if [[ ! -f "$OPENCV_SRC/.extracted" ]]; then
     if [[ ! -f "$SDIST" ]] || ! echo "$SDIST_SHA256  $SDIST" | sha256sum --check --status; then
         rm -f "$SDIST"
+        # pip reads an sdist's metadata before saving it, which runs its setup.py. In pip's
+        # default isolated build environment that would install the newest scikit-build and
+        # setuptools of the day; instead they come pinned and hash-checked from
+        # scripts/sdist-tools-requirements.txt, in a private virtual environment, and pip
+        # downloads with --no-build-isolation.
+        TOOLS_VENV="$CACHE_DIR/sdist-tools-venv"
+        tools_stamp=$(sha256sum "$SCRIPT_DIR/sdist-tools-requirements.txt" | cut -c1-64)
+        if [[ "$(cat "$TOOLS_VENV/.requirements" 2>/dev/null)" != "$tools_stamp" ]]; then
+            log "creating $TOOLS_VENV (pinned sdist tools)"
+            rm -rf "$TOOLS_VENV"
+            "$PYTHON_EXE" -m venv "$TOOLS_VENV"
+            "$TOOLS_VENV/bin/python" -m pip install --quiet --disable-pip-version-check \
+                --require-hashes -r "$SCRIPT_DIR/sdist-tools-requirements.txt"
+            echo "$tools_stamp" > "$TOOLS_VENV/.requirements"
+        fi
         log "downloading the opencv-python $OPENCV_VERSION sdist with pip"
         mkdir -p "$SDIST_DIR"
-        "$PYTHON_EXE" -m pip download --quiet --no-deps --no-binary opencv-python \
+        "$TOOLS_VENV/bin/python" -m pip download --quiet --disable-pip-version-check --no-deps \
+            --no-binary opencv-python --no-build-isolation \
             --require-hashes -r "$REQUIREMENTS" -d "$SDIST_DIR"
     fi
     echo "$SDIST_SHA256  $SDIST" | sha256sum --check --status || die "hash mismatch for $SDIST"
@@ -121,7 +139,10 @@ CMAKE_ARGS=(
     -DCMAKE_CXX_COMPILER_LAUNCHER=ccache
     -DCMAKE_INSTALL_PREFIX="$BUILD_DIR/install"
     -DOPENCV_EXTRA_MODULES_PATH="$REPO_ROOT/modules"
-    -DBUILD_LIST=core,imgproc,imgcodecs,features2d,flann,calib3d,python3,python_bindings_generator,multihomography
+    # OpenCV 5: findHomography is in geometry (calib3d is split into geometry, calib, stereo),
+    # features2d is features. ts, videoio and highgui are what opencv_test_multihomography and
+    # opencv_perf_multihomography link (no video or GUI backend is enabled).
+    -DBUILD_LIST=core,imgproc,imgcodecs,features,flann,geometry,videoio,highgui,ts,python3,python_bindings_generator,multihomography
     -DBUILD_SHARED_LIBS=ON
     -DENABLE_PRECOMPILED_HEADERS=OFF
     -DOPENCV_DOWNLOAD_PATH="$CACHE_DIR/downloads"
@@ -134,15 +155,18 @@ CMAKE_ARGS=(
     -DPYTHON3_LIBRARY="$PY_LIBRARY"
     -DPYTHON3_NUMPY_INCLUDE_DIRS="$NUMPY_INCLUDE"
     -DINSTALL_PYTHON_EXAMPLES=OFF
-    # Nothing else: no tests, samples, apps, docs, other languages.
-    -DBUILD_TESTS=OFF -DBUILD_PERF_TESTS=OFF -DBUILD_EXAMPLES=OFF -DBUILD_opencv_apps=OFF
+    # The module's accuracy and performance tests only; no samples, apps, docs, other languages.
+    -DBUILD_TESTS=ON -DBUILD_PERF_TESTS=ON
+    -DOPENCV_BUILD_TEST_MODULES_LIST=multihomography
+    -DOPENCV_BUILD_PERF_TEST_MODULES_LIST=multihomography
+    -DBUILD_EXAMPLES=OFF -DBUILD_opencv_apps=OFF
     -DBUILD_DOCS=OFF -DBUILD_JAVA=OFF -DBUILD_opencv_java=OFF -DBUILD_opencv_js=OFF
     -DBUILD_opencv_gapi=OFF -DWITH_ADE=OFF -DBUILD_opencv_world=OFF
     # Nothing that downloads (there may be no internet) or that the module does not need.
     -DWITH_IPP=OFF -DWITH_ITT=OFF -DWITH_KLEIDICV=OFF -DWITH_FASTCV=OFF -DWITH_OPENVX=OFF
     -DWITH_PROTOBUF=OFF -DWITH_QUIRC=OFF -DWITH_OPENCL=OFF -DWITH_CUDA=OFF -DWITH_VA=OFF
     -DWITH_VA_INTEL=OFF -DWITH_OPENGL=OFF -DWITH_VTK=OFF
-    -DWITH_GTK=OFF -DWITH_QT=OFF -DWITH_WAYLAND=OFF -DWITH_FFMPEG=OFF -DWITH_GSTREAMER=OFF
+    -DWITH_GTK=OFF -DWITH_QT=OFF -DWITH_WIN32UI=OFF -DWITH_WAYLAND=OFF -DWITH_FFMPEG=OFF -DWITH_GSTREAMER=OFF
     -DWITH_V4L=OFF -DWITH_1394=OFF -DWITH_OBSENSOR=OFF
     # Image codecs: JPEG and PNG from the system (apt), the others off.
     -DWITH_JPEG=ON -DBUILD_JPEG=OFF -DWITH_PNG=ON -DBUILD_PNG=OFF -DBUILD_ZLIB=OFF
@@ -186,14 +210,24 @@ if ninja -C "$BUILD_DIR" -t query copy_opencv_typing_stubs >/dev/null 2>&1; then
     cmake "${build_args[@]}" --target copy_opencv_typing_stubs
 fi
 
+# The module's accuracy and performance tests (modules/multihomography/test and perf/), built
+# by OpenCV's own test machinery: bin/opencv_test_multihomography, bin/opencv_perf_multihomography.
+for target in opencv_test_multihomography opencv_perf_multihomography; do
+    ninja -C "$BUILD_DIR" -t query "$target" >/dev/null 2>&1 \
+        || die "OpenCV's build has no target $target (see $BUILD_DIR/configure.log)"
+    log "building $target"
+    cmake "${build_args[@]}" --target "$target"
+done
+
 LOADER="$BUILD_DIR/python_loader"
 [[ -f "$LOADER/cv2/__init__.py" ]] || die "no cv2 package in $LOADER"
 mkdir -p "$REPO_ROOT/build"
 ln -sfn "$LOADER" "$REPO_ROOT/build/python"
+ln -sfn "$BUILD_DIR" "$REPO_ROOT/build/opencv"
 
 # Smoke check: the extra module's functions are in the freshly built cv2.
 PYTHONPATH="$REPO_ROOT/build/python" "$PYTHON_EXE" -c \
     'import cv2; cv2.refineHomographies; cv2.refineHomographiesWithReport; print("cv2", cv2.__version__, "from", cv2.__file__)' \
     || die "the built cv2 does not import or lacks refineHomographies"
-log "build/python -> $LOADER"
+log "build/python -> $LOADER, build/opencv -> $BUILD_DIR"
 log "elapsed: $(elapsed)"

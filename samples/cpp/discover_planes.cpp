@@ -16,7 +16,7 @@
 
 #include "sample_common.hpp"
 
-#include <opencv2/features2d.hpp>
+#include "opencv2/multihomography/opencv_compat.hpp"
 
 #include <chrono>
 #include <iomanip>

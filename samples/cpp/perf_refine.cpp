@@ -30,7 +30,7 @@
 // gives up beyond about 5 planes, so the benchmark draws its own: n transparent random planes,
 // each seen in a patch of the first image, in front of two cameras; see makeScene.
 
-#include <opencv2/calib3d.hpp>
+#include "opencv2/multihomography/opencv_compat.hpp"
 #include <opencv2/core.hpp>
 #include <opencv2/multihomography.hpp>
 

@@ -10,7 +10,7 @@
 #ifndef OPENCV_MULTIHOMOGRAPHY_SAMPLE_COMMON_HPP
 #define OPENCV_MULTIHOMOGRAPHY_SAMPLE_COMMON_HPP
 
-#include <opencv2/calib3d.hpp>
+#include "opencv2/multihomography/opencv_compat.hpp"
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>

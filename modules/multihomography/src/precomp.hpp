@@ -7,7 +7,6 @@
 
 // Only public OpenCV headers: the module builds both inside OpenCV and against an installed one.
 #include <opencv2/core.hpp>
-#include <opencv2/calib3d.hpp>
 #include "opencv2/multihomography.hpp"
 
 #include <Eigen/Core>

@@ -2,6 +2,8 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+#include "test_precomp.hpp"
+
 // Issue 6: M of Appendix A has 3 C(n, 2) rows and its covariance C_M is 18 C(n, 2) square, so
 // translationFromHomographies builds M from the pairs of the kMaxPlanesInM best-determined
 // planes only. These tests measure what that bound costs: t from the bounded M against t from
@@ -10,7 +12,6 @@
 
 #include "opencv2/multihomography.hpp"
 
-#include <gtest/gtest.h>
 #include <Eigen/Dense>
 #include <opencv2/core/eigen.hpp>
 
@@ -23,6 +24,7 @@
 #include <cstdio>
 #include <vector>
 
+namespace opencv_test {
 namespace {
 
 using namespace cv;
@@ -159,3 +161,5 @@ TEST(MultiHomography_TranslationPairs, subspace_beats_dlt_with_many_planes)
 }
 
 } // namespace
+
+} // namespace opencv_test

@@ -2,14 +2,14 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+#include "test_precomp.hpp"
+
 // cv::findMultipleHomographies and cv::labelMisclassification (issue 7): synthetic scenes with
 // known labels and outliers (scene_builder.hpp, seeded), a moving object that the shared motion
 // must reject, bad input, determinism, and the AdelaideRMF scenes of samples/data as a
 // regression check.
 
 #include "opencv2/multihomography.hpp"
-
-#include <gtest/gtest.h>
 
 #include "scene_builder.hpp"
 
@@ -25,6 +25,7 @@
 #error "MH_DATA_DIR must name the samples/data folder"
 #endif
 
+namespace opencv_test {
 namespace {
 
 using namespace cv;
@@ -100,7 +101,7 @@ double errorOnCleanPoints(const Mat& H, const SyntheticScene& sc, int plane)
     Mat a, b;
     perspectiveTransform(sc.cleanSrc[plane].reshape(2), a, H);
     perspectiveTransform(sc.cleanSrc[plane].reshape(2), b, sc.homographies[plane]);
-    return norm(a, b, NORM_L2) / std::sqrt((double)a.total());
+    return cv::norm(a, b, NORM_L2) / std::sqrt((double)a.total());
 }
 
 //! The found plane that most of plane k's matches got, or -1.
@@ -233,7 +234,7 @@ TEST(MultiHomography_FindMultiple, same_seed_same_output_and_float_input)
     ASSERT_EQ(H1.size(), H2.size());
     EXPECT_EQ(countNonZero(l1 != l2), 0);
     for (size_t k = 0; k < H1.size(); k++)
-        EXPECT_EQ(norm(H1[k], H2[k], NORM_INF), 0.0);
+        EXPECT_EQ(cv::norm(H1[k], H2[k], NORM_INF), 0.0);
     // vector<Point2f> input is accepted; the result is close (not bit-identical: rounding).
     std::vector<Point2f> s, d;
     for (int j = 0; j < m.src.rows; j++)
@@ -358,3 +359,5 @@ TEST(MultiHomography_FindMultiple, adelaidermf_regression)
 }
 
 } // namespace
+
+} // namespace opencv_test

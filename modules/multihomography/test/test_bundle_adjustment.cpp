@@ -2,13 +2,13 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+#include "test_precomp.hpp"
+
 #include "bundle_adjustment.hpp"
 #include "opencv2/multihomography/synthetic.hpp"
 
-#include <opencv2/calib3d.hpp>
+#include "opencv2/multihomography/opencv_compat.hpp"
 #include <opencv2/core.hpp>
-
-#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
@@ -16,6 +16,7 @@
 #include <limits>
 #include <vector>
 
+namespace opencv_test {
 namespace {
 
 using namespace cv;
@@ -88,7 +89,7 @@ double objective18(const PointSets& src, const PointSets& dst, const std::vector
 double relativeDifference(const Matx33d& a, const Matx33d& b)
 {
     const Matx33d an = a * (1 / a(2, 2)), bn = b * (1 / b(2, 2));
-    return norm(an - bn) / norm(bn);
+    return cv::norm(an - bn) / cv::norm(bn);
 }
 
 //! Largest symmetric transfer distance between the mappings of two homographies on the
@@ -103,7 +104,7 @@ double mappingDifference(const Matx33d& H, const Matx33d& G, const std::vector<P
     perspectiveTransform(xp, d, Mat(G.inv()));
     double m = 0;
     for (size_t j = 0; j < x.size(); j++)
-        m = std::max(m, std::max(norm(a[j] - b[j]), norm(c[j] - d[j])));
+        m = std::max(m, std::max(cv::norm(a[j] - b[j]), cv::norm(c[j] - d[j])));
     return m;
 }
 
@@ -391,7 +392,7 @@ TEST(MultiHomography_BundleAdjustment, start_that_cannot_be_evaluated)
     EXPECT_EQ(std::numeric_limits<double>::infinity(), r.initialCost);
     EXPECT_EQ(std::numeric_limits<double>::infinity(), r.finalCost);
     ASSERT_EQ(3u, r.homographies.size());
-    EXPECT_LT(norm(r.homographies[0] * (1 / norm(r.homographies[0])) - A * (1 / norm(A))),
+    EXPECT_LT(cv::norm(r.homographies[0] * (1 / cv::norm(r.homographies[0])) - A * (1 / cv::norm(A))),
               1e-12);
 }
 
@@ -471,3 +472,5 @@ TEST(MultiHomography_BundleAdjustment, bad_input)
 }
 
 } // namespace
+
+} // namespace opencv_test

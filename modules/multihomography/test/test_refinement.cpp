@@ -2,15 +2,17 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+#include "test_precomp.hpp"
+
 // The BUNDLE and ML methods of refineHomographies: exact recovery, calibrated motion, gauge
 // handling over many scenes, one minimum from different starts, termination and bad input.
 
-#include <gtest/gtest.h>
-#include <opencv2/calib3d.hpp>
+#include "opencv2/multihomography/opencv_compat.hpp"
 #include <opencv2/multihomography.hpp>
 
 #include <cstdio>
 
+namespace opencv_test {
 namespace {
 
 using namespace cv;
@@ -43,7 +45,7 @@ double run(const multihomography::SyntheticScene& sc, RefineHomographiesParams p
 
 double relativeError(const Mat& H, const Mat& truth)
 {
-    return norm(H / H.at<double>(2, 2) - truth / truth.at<double>(2, 2)) / norm(truth);
+    return cv::norm(H / H.at<double>(2, 2) - truth / truth.at<double>(2, 2)) / cv::norm(truth);
 }
 
 struct Variant
@@ -105,7 +107,7 @@ void trueMotion(const multihomography::SyntheticScene& sc, Mat& K, Mat& R, Mat& 
     R = R2 * R1.t();
     const Mat c1 = C1.rowRange(0, 3) / C1.at<double>(3), c2 = C2.rowRange(0, 3) / C2.at<double>(3);
     t = R2 * (c1 - c2);
-    t /= norm(t);
+    t /= cv::norm(t);
 }
 
 TEST(MultiHomography_Refinement, calibrated_noise_free_recovers_rotation_and_translation)
@@ -129,8 +131,8 @@ TEST(MultiHomography_Refinement, calibrated_noise_free_recovers_rotation_and_tra
                     EXPECT_LT(relativeError(H[k], sc.homographies[k]), 1e-9) << "plane " << k;
                 ASSERT_EQ(rep.rotation.size(), Size(3, 3));
                 ASSERT_EQ(rep.translation.size(), Size(1, 3));
-                EXPECT_LT(norm(rep.rotation - R), 1e-8);
-                EXPECT_LT(norm(rep.translation - t), 1e-8);
+                EXPECT_LT(cv::norm(rep.rotation - R), 1e-8);
+                EXPECT_LT(cv::norm(rep.translation - t), 1e-8);
             }
     }
 }
@@ -148,10 +150,10 @@ TEST(MultiHomography_Refinement, calibrated_noisy_homographies_have_the_calibrat
     RefineHomographiesReport rep;
     refineHomographies(sc.srcPoints, sc.dstPoints, H, rep, p);
     const Mat& Rh = rep.rotation;
-    EXPECT_LT(norm(Rh.t() * Rh - Mat::eye(3, 3, CV_64F)), 1e-12);
+    EXPECT_LT(cv::norm(Rh.t() * Rh - Mat::eye(3, 3, CV_64F)), 1e-12);
     EXPECT_NEAR(determinant(Rh), 1.0, 1e-12);
-    EXPECT_NEAR(norm(rep.translation), 1.0, 1e-12);
-    EXPECT_LT(norm(Rh - R), 0.05); // sigma 1 px: close to the truth, not equal
+    EXPECT_NEAR(cv::norm(rep.translation), 1.0, 1e-12);
+    EXPECT_LT(cv::norm(Rh - R), 0.05); // sigma 1 px: close to the truth, not equal
     // H_k ~ K (R + t v_k^T) K^-1 with the reported R and t.
     for (int k = 0; k < 3; k++)
     {
@@ -160,7 +162,7 @@ TEST(MultiHomography_Refinement, calibrated_noisy_homographies_have_the_calibrat
         const Mat P = Mat::eye(3, 3, CV_64F) - rep.translation * rep.translation.t();
         const Mat PG = P * G, PR = P * Rh;
         const double lambda = PG.dot(PR) / PR.dot(PR);
-        EXPECT_LT(norm(PG - lambda * PR), 1e-9 * norm(PG)) << "plane " << k;
+        EXPECT_LT(cv::norm(PG - lambda * PR), 1e-9 * cv::norm(PG)) << "plane " << k;
     }
 }
 
@@ -337,3 +339,5 @@ TEST(MultiHomography_Refinement, bad_input)
 }
 
 } // namespace
+
+} // namespace opencv_test

@@ -2,13 +2,13 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+#include "test_precomp.hpp"
+
 #include "opencv2/multihomography.hpp"
 #include "opencv2/multihomography/synthetic.hpp"
 
-#include <opencv2/calib3d.hpp>
+#include "opencv2/multihomography/opencv_compat.hpp"
 #include <opencv2/core.hpp>
-
-#include <gtest/gtest.h>
 
 #include "test_common.hpp"
 
@@ -17,6 +17,7 @@
 #include <limits>
 #include <vector>
 
+namespace opencv_test {
 namespace {
 
 using namespace cv;
@@ -156,9 +157,9 @@ TEST(MultiHomography_SyntheticScene, true_homographies_map_clean_points)
             for (int j = 0; j < p.pointsPerPlane; j++)
             {
                 const Vec2d x = row(s.cleanSrc[k], j), xp = row(s.cleanDst[k], j);
-                EXPECT_LE(norm(apply(H, x) - xp), 1e-9 * std::max(1.0, norm(xp)))
+                EXPECT_LE(cv::norm(apply(H, x) - xp), 1e-9 * std::max(1.0, cv::norm(xp)))
                     << "seed " << seed << " plane " << k << " point " << j;
-                EXPECT_LE(norm(apply(Hinv, xp) - x), 1e-9 * std::max(1.0, norm(x)))
+                EXPECT_LE(cv::norm(apply(Hinv, xp) - x), 1e-9 * std::max(1.0, cv::norm(x)))
                     << "seed " << seed << " plane " << k << " point " << j;
             }
             EXPECT_LT(homographyErrorIndex(s.homographies[k], s.cleanSrc[k], s.cleanDst[k]),
@@ -174,13 +175,13 @@ TEST(MultiHomography_SyntheticScene, homographies_have_canonical_form)
         const SyntheticScene s = generateSyntheticScene(defaultParams(), seed);
         const Matx33d A = toMatx33(s.A);
         const Vec3d t = toVec3(s.t);
-        EXPECT_NEAR(1.0, norm(t), 1e-12);
+        EXPECT_NEAR(1.0, cv::norm(t), 1e-12);
         for (size_t k = 0; k < s.homographies.size(); k++)
         {
             const Matx33d M = A + t * toVec3(s.v[k]).t();
             const Matx33d H = toMatx33(s.homographies[k]);
             // H = (A + t v^T) / h33, exactly up to round-off.
-            EXPECT_LE(norm(M * (1 / M(2, 2)) - H), 1e-12 * norm(H)) << "seed " << seed;
+            EXPECT_LE(cv::norm(M * (1 / M(2, 2)) - H), 1e-12 * cv::norm(H)) << "seed " << seed;
         }
         // A = K R2 R1^T K^-1 is similar to a rotation: det 1.
         EXPECT_NEAR(1.0, determinant(A), 1e-9);
@@ -197,21 +198,21 @@ TEST(MultiHomography_SyntheticScene, t_is_the_epipole)
         Mat C1h = (Mat_<double>(4, 1) << C1[0], C1[1], C1[2], 1);
         const Vec3d e2 = toVec3(Mat(s.P2 * C1h));
         // Same direction and sign.
-        EXPECT_NEAR(1.0, e2.dot(t) / norm(e2), 1e-12) << "seed " << seed;
+        EXPECT_NEAR(1.0, e2.dot(t) / cv::norm(e2), 1e-12) << "seed " << seed;
 
         // t^T F = 0 for the fundamental matrix F = [e2]_x P2 P1^+ of the cameras.
         Mat P1pinv;
         invert(s.P1, P1pinv, DECOMP_SVD);
         const Matx33d ex(0, -e2[2], e2[1], e2[2], 0, -e2[0], -e2[1], e2[0], 0);
         const Matx33d F = ex * toMatx33(Mat(s.P2 * P1pinv));
-        const Matx33d Fn = F * (1 / norm(F));
-        EXPECT_LT(norm(Fn.t() * t), 1e-12) << "seed " << seed;
+        const Matx33d Fn = F * (1 / cv::norm(F));
+        EXPECT_LT(cv::norm(Fn.t() * t), 1e-12) << "seed " << seed;
         // The clean correspondences satisfy the epipolar constraint, and H^T F is skew.
         for (size_t k = 0; k < s.homographies.size(); k++)
         {
             const Matx33d H = toMatx33(s.homographies[k]);
             const Matx33d HF = H.t() * Fn;
-            EXPECT_LT(norm(HF + HF.t()), 1e-9 * norm(H)) << "seed " << seed;
+            EXPECT_LT(cv::norm(HF + HF.t()), 1e-9 * cv::norm(H)) << "seed " << seed;
             for (int j = 0; j < s.cleanSrc[k].rows; j++)
             {
                 const Vec2d x = row(s.cleanSrc[k], j), xp = row(s.cleanDst[k], j);
@@ -251,10 +252,10 @@ TEST(MultiHomography_SyntheticScene, geometry_follows_the_protocol)
             EXPECT_LT(std::hypot(y[0], y[1]) / y[2], 1e-9);
             // K = diag(s, s, 1) and R orthonormal: the left 3x3 is s R up to the last row.
             const Matx33d M = toMatx33(Mat((*P)(Rect(0, 0, 3, 3)).clone()));
-            const double sc = norm(Vec3d(M(0, 0), M(0, 1), M(0, 2)));
+            const double sc = cv::norm(Vec3d(M(0, 0), M(0, 1), M(0, 2)));
             const Matx33d R(M(0, 0) / sc, M(0, 1) / sc, M(0, 2) / sc, M(1, 0) / sc,
                             M(1, 1) / sc, M(1, 2) / sc, M(2, 0), M(2, 1), M(2, 2));
-            EXPECT_LT(norm(R * R.t() - Matx33d::eye()), 1e-12);
+            EXPECT_LT(cv::norm(R * R.t() - Matx33d::eye()), 1e-12);
             EXPECT_NEAR(1.0, determinant(R), 1e-12);
         }
 
@@ -350,9 +351,9 @@ TEST(MultiHomography_SyntheticScene, noise_level_changes_only_the_noise_magnitud
     for (int k = 0; k < 3; k++)
     {
         const double f = k == 2 ? 6 : 2;
-        EXPECT_LT(norm(Mat(b.srcPoints[k] - b.cleanSrc[k]) - f * (a.srcPoints[k] - a.cleanSrc[k])),
+        EXPECT_LT(cv::norm(Mat(b.srcPoints[k] - b.cleanSrc[k]) - f * (a.srcPoints[k] - a.cleanSrc[k])),
                   1e-9);
-        EXPECT_LT(norm(Mat(b.dstPoints[k] - b.cleanDst[k]) - f * (a.dstPoints[k] - a.cleanDst[k])),
+        EXPECT_LT(cv::norm(Mat(b.dstPoints[k] - b.cleanDst[k]) - f * (a.dstPoints[k] - a.cleanDst[k])),
                   1e-9);
     }
     // sigma = 0: the noisy points are the clean ones.
@@ -551,3 +552,5 @@ TEST(MultiHomography_SyntheticScene, bad_params)
 }
 
 } // namespace
+
+} // namespace opencv_test

@@ -2,6 +2,8 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+#include "test_precomp.hpp"
+
 // The model test of cv::refineHomographies (RefineHomographiesReport::modelTest, BUNDLE and ML):
 // its statistic, degrees of freedom and p-value, its rejection rate when one motion does explain
 // all planes, its power when one plane moves on its own, and the fallback to the DLT.
@@ -9,14 +11,13 @@
 #include "opencv2/multihomography.hpp"
 #include "opencv2/multihomography/synthetic.hpp"
 
-#include <gtest/gtest.h>
-
 #include "test_common.hpp"
 
 #include <cmath>
 #include <numeric>
 #include <vector>
 
+namespace opencv_test {
 namespace {
 
 using namespace cv;
@@ -72,7 +73,7 @@ TEST(MultiHomography_ModelTest, statistic_dof_and_p_value)
 
     // Calibrated: K = diag(s, s, 1), read off P1 = K R1 [I | -C1] (R1's rows have unit norm).
     RefineHomographiesParams pc = params(REFINE_HOMOGRAPHIES_BUNDLE);
-    const double f = norm(sc.P1.row(0).colRange(0, 3)) / norm(sc.P1.row(2).colRange(0, 3));
+    const double f = cv::norm(sc.P1.row(0).colRange(0, 3)) / cv::norm(sc.P1.row(2).colRange(0, 3));
     pc.cameraMatrix1 = (Mat_<double>(3, 3) << f, 0, 0, 0, f, 0, 0, 0, 1);
     pc.cameraMatrix2 = pc.cameraMatrix1.clone();
     refineHomographies(sc.srcPoints, sc.dstPoints, H, r, pc);
@@ -155,3 +156,5 @@ TEST(MultiHomography_ModelTest, bad_significance)
 }
 
 } // namespace
+
+} // namespace opencv_test

@@ -2,10 +2,11 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+#include "test_precomp.hpp"
+
 // The building blocks of the estimator against independent references: finite differences,
 // Monte-Carlo covariances, the algebraic identities of Appendices A-C and noise-free recovery.
 
-#include <gtest/gtest.h>
 #include <Eigen/Dense>
 #include <opencv2/multihomography.hpp>
 #include <opencv2/core/eigen.hpp>
@@ -19,6 +20,7 @@
 
 #include <random>
 
+namespace opencv_test {
 namespace {
 
 using namespace cv::multihomography::detail;
@@ -455,3 +457,5 @@ TEST(MultiHomography_Numerics, chi_square_upper_tail_matches_tables)
 }
 
 } // namespace
+
+} // namespace opencv_test

@@ -2,16 +2,16 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+#include "test_precomp.hpp"
+
 // cv::refineHomographies on the bundled real data (samples/data, see its README.md): Merton
 // College I, whose true homographies are known, and the labelled planes of AdelaideRMF.
 
 #include "opencv2/multihomography.hpp"
 #include "opencv2/multihomography/synthetic.hpp"
 
-#include <opencv2/calib3d.hpp>
+#include "opencv2/multihomography/opencv_compat.hpp"
 #include <opencv2/core.hpp>
-
-#include <gtest/gtest.h>
 
 #include "test_common.hpp"
 
@@ -24,6 +24,7 @@
 #error "MH_DATA_DIR must name the samples/data folder"
 #endif
 
+namespace opencv_test {
 namespace {
 
 using namespace cv;
@@ -230,3 +231,5 @@ TEST(MultiHomography_RealData, model_test_keeps_merton1_rejects_bonhall)
 }
 
 } // namespace
+
+} // namespace opencv_test

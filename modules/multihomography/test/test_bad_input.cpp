@@ -2,13 +2,13 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+#include "test_precomp.hpp"
+
 // Every invalid argument of cv::refineHomographies raises cv::Exception whose message names the
 // argument and says what was expected; extreme but valid inputs neither crash nor hang.
 
 #include "opencv2/multihomography.hpp"
 #include "opencv2/multihomography/synthetic.hpp"
-
-#include <gtest/gtest.h>
 
 #include <cfloat>
 #include <cmath>
@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+namespace opencv_test {
 namespace {
 
 using namespace cv;
@@ -446,7 +447,7 @@ TEST(MultiHomography_BadInput, initial_homographies_scale_free)
     EXPECT_EQ(e1, e2);
     ASSERT_EQ(H1.size(), H2.size());
     for (size_t i = 0; i < H1.size(); i++)
-        EXPECT_EQ(0, norm(H1[i], H2[i], NORM_INF));
+        EXPECT_EQ(0, cv::norm(H1[i], H2[i], NORM_INF));
 }
 
 // --- Extreme but valid input: either finite homographies or cv::Exception, never a crash.
@@ -495,8 +496,8 @@ double relativeDifference(const std::vector<Mat>& A, const std::vector<Mat>& B)
     for (size_t k = 0; k < A.size(); k++)
     {
         const Mat a = A[k] / A[k].at<double>(2, 2), b = B[k] / B[k].at<double>(2, 2);
-        diff = std::max(diff, norm(a, b, NORM_INF));
-        scale = std::max(scale, norm(b, NORM_INF));
+        diff = std::max(diff, cv::norm(a, b, NORM_INF));
+        scale = std::max(scale, cv::norm(b, NORM_INF));
     }
     return diff / scale;
 }
@@ -636,3 +637,5 @@ TEST(MultiHomography_BadInput, exactly_four_points)
 }
 
 } // namespace
+
+} // namespace opencv_test

@@ -2,6 +2,8 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+#include "test_precomp.hpp"
+
 // The contract of cv::refineHomographies: input forms, outputs and report, overloads,
 // invariances (plane order, similarity transforms), masks, determinism, exactness on noise-free
 // data, two planes, pure rotation and nearly parallel planes.
@@ -9,10 +11,8 @@
 #include "opencv2/multihomography.hpp"
 #include "opencv2/multihomography/synthetic.hpp"
 
-#include <opencv2/calib3d.hpp>
+#include "opencv2/multihomography/opencv_compat.hpp"
 #include <opencv2/core.hpp>
-
-#include <gtest/gtest.h>
 
 #include "test_common.hpp"
 #include "scene_builder.hpp"
@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+namespace opencv_test {
 namespace {
 
 using namespace cv;
@@ -87,8 +88,8 @@ double relativeDifference(const std::vector<Mat>& A, const std::vector<Mat>& B)
     for (size_t k = 0; k < A.size(); k++)
     {
         const Mat a = scaledToH33(A[k]), b = scaledToH33(B[k]);
-        diff = std::max(diff, norm(a, b, NORM_INF));
-        scale = std::max(scale, norm(b, NORM_INF));
+        diff = std::max(diff, cv::norm(a, b, NORM_INF));
+        scale = std::max(scale, cv::norm(b, NORM_INF));
     }
     return diff / scale;
 }
@@ -108,7 +109,6 @@ bool sameResult(const Result& a, const Result& b)
            x.message == y.message;
 }
 
-
 //! Row-major vectorization of a 3x3 matrix as a 9x1 column.
 Mat vec9(const Mat& H)
 {
@@ -124,7 +124,7 @@ Mat stackUnitColumns(const std::vector<Mat>& H, const std::vector<Mat>& frame = 
     {
         const Mat h = frame.empty() ? H[k] : Mat(frame[1] * H[k] * frame[0].inv());
         const Mat v = vec9(h);
-        Mat(v / norm(v)).copyTo(out.col((int)k));
+        Mat(v / cv::norm(v)).copyTo(out.col((int)k));
     }
     return out;
 }
@@ -139,7 +139,7 @@ Mat singularValues(const Mat& A)
 //! Distance between two unit 3-vectors up to sign.
 double directionDistance(const Mat& a, const Mat& b)
 {
-    return std::min(norm(a - b), norm(a + b));
+    return std::min(cv::norm(a - b), cv::norm(a + b));
 }
 
 double meanErrorIndex(const std::vector<Mat>& H, const SyntheticScene& sc)
@@ -233,9 +233,9 @@ void expectSymmetricPsd(const Mat& C)
 {
     ASSERT_EQ(Size(9, 9), C.size());
     ASSERT_EQ(CV_64F, C.type());
-    const double scale = norm(C, NORM_INF);
+    const double scale = cv::norm(C, NORM_INF);
     EXPECT_GT(scale, 0);
-    EXPECT_LE(norm(C, C.t(), NORM_INF), 1e-12 * scale);
+    EXPECT_LE(cv::norm(C, C.t(), NORM_INF), 1e-12 * scale);
     Mat w;
     eigen(Mat((C + C.t()) / 2), w);
     double lo;
@@ -261,10 +261,10 @@ TEST(MultiHomography_Api, outputs_and_report)
     EXPECT_EQ(0, rep.status & REFINE_HOMOGRAPHIES_SINGLE_HOMOGRAPHY);
     ASSERT_EQ(Size(1, 3), rep.t.size());
     EXPECT_EQ(CV_64F, rep.t.type());
-    EXPECT_NEAR(1.0, norm(rep.t), 1e-12);
+    EXPECT_NEAR(1.0, cv::norm(rep.t), 1e-12);
     ASSERT_EQ(Size(4, 9), rep.subspace.size());
     EXPECT_EQ(CV_64F, rep.subspace.type());
-    EXPECT_LT(norm(rep.subspace.t() * rep.subspace, Mat::eye(4, 4, CV_64F), NORM_INF), 1e-12);
+    EXPECT_LT(cv::norm(rep.subspace.t() * rep.subspace, Mat::eye(4, 4, CV_64F), NORM_INF), 1e-12);
     ASSERT_EQ(2u, rep.normalization.size());
     for (const Mat& T : rep.normalization)
     {
@@ -280,7 +280,7 @@ TEST(MultiHomography_Api, outputs_and_report)
     {
         expectSymmetricPsd(C);
         // h33 is fixed to 1, so the covariance has no h33 row or column.
-        EXPECT_LE(norm(C.row(8), NORM_INF), 1e-12 * norm(C, NORM_INF));
+        EXPECT_LE(cv::norm(C.row(8), NORM_INF), 1e-12 * cv::norm(C, NORM_INF));
     }
     EXPECT_GT(rep.iterations, 0);
     EXPECT_TRUE(rep.initialization == REFINE_HOMOGRAPHIES_INIT_HOMOGRAPHIES ||
@@ -342,7 +342,7 @@ TEST(MultiHomography_Api, initialization_from_initial_homographies)
 
     const Result clean = refine(sc.cleanSrc, sc.cleanDst, pInit, noArray(), sc.homographies);
     for (size_t i = 0; i < sc.homographies.size(); i++)
-        EXPECT_LT(norm(scaledToH33(clean.H[i]) - scaledToH33(sc.homographies[i]), NORM_INF),
+        EXPECT_LT(cv::norm(scaledToH33(clean.H[i]) - scaledToH33(sc.homographies[i]), NORM_INF),
                   1e-8) << i;
 }
 
@@ -523,7 +523,7 @@ TEST(MultiHomography_Api, similarity_covariance)
             {
                 const Mat t = S2 * a.report.t;
                 // t comes out of the iterative solver of (8): looser than the homographies.
-                EXPECT_LT(directionDistance(b.report.t, t / norm(t)), 1e-5);
+                EXPECT_LT(directionDistance(b.report.t, t / cv::norm(t)), 1e-5);
             }
             if (c.scale1 == c.scale2)
                 for (size_t k = 0; k < a.report.sigmas.size(); k++)
@@ -555,7 +555,7 @@ void appendOutliers(const SyntheticScene& sc, int count, uint64 seed, std::vecto
             {
                 rng.fill(a, RNG::UNIFORM, -256, 256);
                 rng.fill(b, RNG::UNIFORM, -256, 256);
-            } while (norm(transfer(H, pointAt(a, 0)) - pointAt(b, 0)) < 30);
+            } while (cv::norm(transfer(H, pointAt(a, 0)) - pointAt(b, 0)) < 30);
             s.push_back(a);
             d.push_back(b);
         }
@@ -626,7 +626,7 @@ TEST(MultiHomography_Api, initial_homographies_select_inliers)
     appendOutliers(sc, 7, 6, src, dst, masks);
     const std::vector<Mat> expected = inliersOf(src, dst, sc.homographies, 3.0);
     for (size_t k = 0; k < masks.size(); k++)
-        ASSERT_EQ(0, norm(expected[k], masks[k], NORM_INF)) << "plane " << k;
+        ASSERT_EQ(0, cv::norm(expected[k], masks[k], NORM_INF)) << "plane " << k;
     for (int method : kMethods)
     {
         SCOPED_TRACE(method);
@@ -721,16 +721,16 @@ void expectSubspaceStructure(const Result& r, double tolerance,
         if (planes.empty() || std::find(planes.begin(), planes.end(), (int)k) != planes.end())
             H.push_back(r.H[k]);
     const Mat Hn = stackUnitColumns(H, rep.normalization);
-    EXPECT_LT(norm(P * Hn, NORM_INF), tolerance) << "homographies outside the subspace";
+    EXPECT_LT(cv::norm(P * Hn, NORM_INF), tolerance) << "homographies outside the subspace";
     if (rep.t.empty())
         return;
     Mat tn = rep.normalization[1] * rep.t;
-    tn /= norm(tn);
+    tn /= cv::norm(tn);
     Mat Ut = Mat::zeros(9, 3, CV_64F);
     for (int r3 = 0; r3 < 3; r3++)
         for (int c = 0; c < 3; c++)
             Ut.at<double>(3 * r3 + c, c) = tn.at<double>(r3);
-    EXPECT_LT(norm(P * Ut, NORM_INF), tolerance) << "U_t outside the subspace";
+    EXPECT_LT(cv::norm(P * Ut, NORM_INF), tolerance) << "U_t outside the subspace";
     const Mat residual = (Mat::eye(9, 9, CV_64F) - Ut * Ut.t()) * Hn;
     const Mat w = singularValues(residual);
     EXPECT_LT(w.at<double>(1), tolerance * w.at<double>(0))
@@ -774,7 +774,7 @@ TEST(MultiHomography_Api, rank4_report)
     const SyntheticScene sc = makeScene(50, 5, 0.0);
     const Result r = refine(sc.srcPoints, sc.dstPoints, paramsFor(REFINE_HOMOGRAPHIES_RANK4));
     ASSERT_EQ(Size(4, 9), r.report.subspace.size());
-    EXPECT_LT(norm(r.report.subspace.t() * r.report.subspace, Mat::eye(4, 4, CV_64F),
+    EXPECT_LT(cv::norm(r.report.subspace.t() * r.report.subspace, Mat::eye(4, 4, CV_64F),
                    NORM_INF), 1e-12);
     EXPECT_EQ(0, r.report.objective);
     EXPECT_TRUE(r.report.planeConsistency.empty());
@@ -968,7 +968,7 @@ TEST(MultiHomography_Api, nearly_parallel_planes)
             const Vec3d t(tx, ty, tz);
             const Vec3d n0 = tilted(0.6, rng);
             Vec3d axis = n0.cross(Vec3d(0, 1, 0));
-            axis *= angle / norm(axis);
+            axis *= angle / cv::norm(axis);
             Matx33d small;
             Rodrigues(axis, small);
             std::vector<PlaneSpec> planes;
@@ -1002,3 +1002,5 @@ TEST(MultiHomography_Api, nearly_parallel_planes)
 }
 
 } // namespace
+
+} // namespace opencv_test

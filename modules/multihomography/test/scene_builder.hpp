@@ -8,7 +8,7 @@
 #ifndef MULTIHOMOGRAPHY_TEST_SCENE_BUILDER_HPP
 #define MULTIHOMOGRAPHY_TEST_SCENE_BUILDER_HPP
 
-#include <opencv2/calib3d.hpp>
+#include "opencv2/multihomography/opencv_compat.hpp"
 #include <opencv2/core.hpp>
 #include <opencv2/multihomography/synthetic.hpp>
 

@@ -2,11 +2,12 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+#include "test_precomp.hpp"
+
 // Statistics on the synthetic protocol of Sect. 5.1.1 (3 planes, 20 points each, sigma = 1,
 // the third plane r times noisier): the paper's method against the independent normalized DLT,
 // the unweighted variant and bundle adjustment (18) started from the ground truth.
 
-#include <gtest/gtest.h>
 #include <opencv2/multihomography.hpp>
 
 #include "bundle_adjustment.hpp"
@@ -15,6 +16,7 @@
 #include <tuple>
 #include <cstdio>
 
+namespace opencv_test {
 namespace {
 
 using namespace cv;
@@ -264,3 +266,5 @@ INSTANTIATE_TEST_CASE_P(Ratio, MultiHomography_RefinementAccuracy,
                         ::testing::Values(1.0, 3.0, 5.0));
 
 } // namespace
+
+} // namespace opencv_test

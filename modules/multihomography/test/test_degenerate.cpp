@@ -2,6 +2,8 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+#include "test_precomp.hpp"
+
 // Degenerate geometry (issue 6), every method: what cv::refineHomographies returns, as
 // documented in doc/api.md ("Degenerate geometry"). Scenes come from scene_builder.hpp; the
 // degenerate point sets (collinear, coincident, 4 points, extreme coordinates) are in
@@ -10,8 +12,6 @@
 
 #include "opencv2/multihomography.hpp"
 #include "opencv2/multihomography/synthetic.hpp"
-
-#include <gtest/gtest.h>
 
 #include "scene_builder.hpp"
 #include "test_common.hpp"
@@ -22,6 +22,7 @@
 #include <thread>
 #include <vector>
 
+namespace opencv_test {
 namespace {
 
 using namespace cv;
@@ -194,7 +195,7 @@ TEST(MultiHomography_Degenerate, plane_through_a_camera_centre)
         // Plane 1 contains the centre of camera 1 (the origin): its image there is a line.
         const Vec3d through(0, 0, 9);
         Vec3d n = through.cross(Vec3d(1, 0.2, 0));
-        n /= norm(n);
+        n /= cv::norm(n);
         std::vector<PlaneSpec> planes = {{tilted(0.8, rng), Vec3d(-1, 0, 9)},
                                          {n, through},
                                          {tilted(1.0, rng), Vec3d(1.5, 1, 10)}};
@@ -299,3 +300,5 @@ TEST(MultiHomography_Degenerate, concurrent_calls_match_serial_ones)
         for (int k = 0; k < rounds; k++)
             EXPECT_TRUE(sameOutcome(serial[i], parallel[i][k])) << i << " " << k;
 }
+
+} // namespace opencv_test
