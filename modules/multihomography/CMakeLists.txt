@@ -22,12 +22,15 @@ endif()
 if(NOT TARGET Eigen3::Eigen)
     list(APPEND MH_MISSING "Eigen3 >= 3.3 (Debian: libeigen3-dev)")
 endif()
-if(NOT DEFINED OPENCV_MODULE_${MH_GEOMETRY_MODULE}_LOCATION)
-    list(APPEND MH_MISSING "the OpenCV module ${MH_GEOMETRY_MODULE} (add it to BUILD_LIST)")
+if(NOT DEFINED OPENCV_MODULE_${MH_GEOMETRY_MODULE}_LOCATION
+   OR (DEFINED BUILD_${MH_GEOMETRY_MODULE} AND NOT BUILD_${MH_GEOMETRY_MODULE}))
+    list(APPEND MH_MISSING "the OpenCV module ${MH_GEOMETRY_MODULE} (not built in this configuration)")
 endif()
-if(MH_MISSING)
+if(MH_MISSING AND NOT (DEFINED BUILD_opencv_multihomography AND NOT BUILD_opencv_multihomography))
     message(FATAL_ERROR "multihomography needs ${MH_MISSING}; "
                         "or configure with -DBUILD_opencv_multihomography=OFF")
+elseif(MH_MISSING)
+    ocv_module_disable(multihomography)
 endif()
 
 ocv_define_module(multihomography opencv_core ${MH_GEOMETRY_MODULE} WRAP python)
@@ -41,6 +44,7 @@ if(TARGET opencv_test_multihomography)
         ${CMAKE_CURRENT_LIST_DIR}/src ${CMAKE_CURRENT_LIST_DIR}/../../test)
     target_link_libraries(opencv_test_multihomography PRIVATE Ceres::ceres Eigen3::Eigen)
 endif()
+# Both read the repository's bundled data (samples/data); the perf tests also the benchmark scenes.
 foreach(mh_target opencv_test_multihomography opencv_perf_multihomography)
     if(TARGET ${mh_target})
         target_compile_definitions(${mh_target} PRIVATE
