@@ -14,21 +14,49 @@ static bool isArrayOfArrays(InputArrayOfArrays a)
            k == _InputArray::STD_ARRAY_MAT || k == _InputArray::STD_VECTOR_UMAT;
 }
 
+// Every set holds exactly 2 numbers in one channel: what a single Nx2 (or Nx1x2) array passed
+// where a list of arrays is expected becomes once the Python bindings split it by rows (the
+// (2,) rows arrive as 1-D Mats with OpenCV 5, as 2x1 Mats with OpenCV 4; the (1, 2) ones as 1x2
+// Mats). A real per-plane set has at least 4 points, so such an input is never a valid one.
+static bool looksLikeSplitRows(InputArrayOfArrays a)
+{
+    if (a.kind() != _InputArray::STD_VECTOR_MAT)
+        return false;
+    const int n = (int)a.total();
+    if (n < 1)
+        return false;
+    for (int i = 0; i < n; i++)
+    {
+        const Mat m = a.getMat(i);
+        if (m.dims > 2 || m.channels() != 1 || m.total() != 2 ||
+            (m.dims == 2 && m.rows != 1 && m.cols != 1))
+            return false;
+    }
+    return true;
+}
+
 static int countSets(InputArrayOfArrays a, const char* name)
 {
     if (!isArrayOfArrays(a))
-        CV_Error_(Error::StsBadArg, ("%s: expected one point set per plane (a vector of Mat or "
-                                     "of vector<Point2f>/vector<Point2d>)", name));
+        CV_Error_(Error::StsBadArg, ("%s: expected one point set per plane (a vector of Nx2 "
+                                     "arrays); got a single array (pass a vector<Mat> or a "
+                                     "vector<vector<Point2f>>, one element per plane)", name));
+    if (looksLikeSplitRows(a))
+        CV_Error_(Error::StsBadArg, ("%s: expected one point set per plane (a vector of Nx2 "
+                                     "arrays); got a single array (its %d rows arrived as %d "
+                                     "one-point sets; pass a list with one array per plane)",
+                                     name, (int)a.total(), (int)a.total()));
     return (int)a.total();
 }
 
 Eigen::Matrix2Xd readPointArray(const Mat& m, const std::string& name)
 {
     const int count = m.checkVector(2);
-    if (count < 0 || (m.depth() != CV_32F && m.depth() != CV_64F))
+    // CV_32S as cv::findHomography takes it (integer keypoint coordinates); converted to double.
+    if (count < 0 || (m.depth() != CV_32S && m.depth() != CV_32F && m.depth() != CV_64F))
         CV_Error_(Error::StsUnsupportedFormat,
-                  ("%s: expected an Nx2 or Nx1x2 CV_32F/CV_64F array or a vector of "
-                   "Point2f/Point2d, got %dx%d type %s", name.c_str(), m.rows, m.cols,
+                  ("%s: expected an Nx2 or Nx1x2 CV_32S/CV_32F/CV_64F array or a vector of "
+                   "Point/Point2f/Point2d, got %dx%d type %s", name.c_str(), m.rows, m.cols,
                    typeToString(m.type()).c_str()));
     Mat m64;
     m.reshape(1, count).convertTo(m64, CV_64F);

@@ -17,7 +17,8 @@ std::vector<PlanePoints> readPlanes(InputArrayOfArrays srcPoints, InputArrayOfAr
                                     InputArrayOfArrays initialHomographies,
                                     double inlierThreshold);
 
-//! One Nx2 / Nx1x2 CV_32F/CV_64F array (or vector of Point2f/Point2d) of finite points as a
+//! One Nx2 / Nx1x2 CV_32S/CV_32F/CV_64F array (or vector of Point/Point2f/Point2d) of finite
+//! points (converted to double) as a
 //! 2 x N matrix; raises naming `name` otherwise.
 Eigen::Matrix2Xd readPointArray(const Mat& m, const std::string& name);
 

@@ -226,6 +226,86 @@ TEST(MultiHomography_Api, input_forms_agree)
     }
 }
 
+//! Coordinates rounded to integers, kept as CV_64F: the float64 equivalent of CV_32S input.
+SyntheticScene roundedToInt(SyntheticScene sc)
+{
+    for (std::vector<Mat>* sets : {&sc.srcPoints, &sc.dstPoints})
+        for (Mat& m : *sets)
+        {
+            Mat i;
+            m.convertTo(i, CV_32S);
+            i.convertTo(m, CV_64F);
+        }
+    return sc;
+}
+
+// Integer coordinates (CV_32S, as cv::findHomography takes them) are read as doubles: the same
+// result as the equivalent CV_64F input, bit for bit.
+TEST(MultiHomography_Api, integer_points_agree_with_double)
+{
+    const SyntheticScene sc = roundedToInt(makeScene(11));
+    for (int method : kMethods)
+    {
+        SCOPED_TRACE(method);
+        const RefineHomographiesParams p = paramsFor(method);
+        const Result ref = refine(sc.srcPoints, sc.dstPoints, p);
+        std::vector<Result> others;
+        others.push_back(refine(converted(sc.srcPoints, CV_32S, 1),
+                                converted(sc.dstPoints, CV_32S, 1), p));  // Nx2 CV_32S
+        others.push_back(refine(converted(sc.srcPoints, CV_32S, 2),
+                                converted(sc.dstPoints, CV_32S, 2), p));  // Nx1 CV_32SC2
+        others.push_back(refine(asPointVectors<Point>(sc.srcPoints),
+                                asPointVectors<Point>(sc.dstPoints), p));  // vector<Point>
+        // Mixed: integer view 1, double view 2.
+        others.push_back(refine(asPointVectors<Point>(sc.srcPoints), sc.dstPoints, p));
+        for (size_t i = 0; i < others.size(); i++)
+        {
+            SCOPED_TRACE(i);
+            EXPECT_TRUE(sameResult(others[i], ref));
+        }
+        // The plain overload too.
+        std::vector<Mat> H;
+        const double rms = refineHomographies(converted(sc.srcPoints, CV_32S, 1),
+                                              converted(sc.dstPoints, CV_32S, 1), H, p);
+        EXPECT_EQ(rms, ref.rms);
+        EXPECT_TRUE(bitIdentical(H, ref.H));
+    }
+}
+
+TEST(MultiHomography_Api, integer_points_find_multiple_homographies)
+{
+    const SyntheticScene sc = roundedToInt(makeScene(11));
+    Mat src, dst;
+    cv::vconcat(sc.srcPoints, src);
+    cv::vconcat(sc.dstPoints, dst);
+    std::vector<Mat> H64, H32;
+    Mat labels64, labels32;
+    const int found64 = findMultipleHomographies(src, dst, H64, labels64);
+    Mat src32, dst32;
+    src.convertTo(src32, CV_32S);
+    dst.convertTo(dst32, CV_32S);
+    for (int channels : {1, 2})
+    {
+        SCOPED_TRACE(channels);
+        const int found32 = findMultipleHomographies(src32.reshape(channels),
+                                                     dst32.reshape(channels), H32, labels32);
+        EXPECT_EQ(found32, found64);
+        EXPECT_TRUE(bitIdentical(H32, H64));
+        ASSERT_EQ(labels32.total(), labels64.total());
+        EXPECT_EQ(cv::norm(labels32, labels64, NORM_INF), 0);
+    }
+    std::vector<Point> srcV, dstV;
+    for (int j = 0; j < src.rows; j++)
+    {
+        srcV.push_back(Point(src32.at<int>(j, 0), src32.at<int>(j, 1)));
+        dstV.push_back(Point(dst32.at<int>(j, 0), dst32.at<int>(j, 1)));
+    }
+    const int foundV = findMultipleHomographies(srcV, dstV, H32, labels32);
+    EXPECT_EQ(foundV, found64);
+    EXPECT_TRUE(bitIdentical(H32, H64));
+    EXPECT_EQ(cv::norm(labels32, labels64, NORM_INF), 0);
+}
+
 // ---------------------------------------------------------------------------------------------
 // (b) Outputs and report
 

@@ -126,6 +126,56 @@ TEST(MultiHomography_BadInput, numbers_of_point_sets)
                     "dstPoints");
 }
 
+// One Nx2 array where a list of per-plane arrays is expected: the message says so, naming the
+// argument, instead of complaining about the shape of srcPoints[0].
+TEST(MultiHomography_BadInput, single_array_instead_of_one_set_per_plane)
+{
+    const SyntheticScene sc = scene();
+    const std::string expected = "expected one point set per plane (a vector of Nx2 arrays";
+    const std::string single = "got a single array";
+    // In C++: a Mat (or a vector of points) is not a vector of sets.
+    for (const std::string& msg :
+         {errorMessage([&]() { run(sc.srcPoints[0], sc.dstPoints); }),
+          errorMessage([&]() { runPlain(sc.srcPoints[0], sc.dstPoints); }),
+          errorMessage([&]() {
+              run(std::vector<Point2d>(sc.srcPoints[0].reshape(2, sc.srcPoints[0].rows)),
+                  sc.dstPoints);
+          })})
+    {
+        SCOPED_TRACE(msg);
+        EXPECT_EQ(msg.find("srcPoints[0]"), std::string::npos);
+        EXPECT_NE(msg.find("srcPoints: " + expected), std::string::npos);
+        EXPECT_NE(msg.find(single), std::string::npos);
+    }
+    EXPECT_NE(errorMessage([&]() { run(sc.srcPoints, sc.dstPoints[1]); })
+                  .find("dstPoints: " + expected),
+              std::string::npos);
+    // What the Python bindings pass for one (N, 2) ndarray: N Mats of 2x1, one per row; for one
+    // (N, 1, 2) ndarray, N Mats of 1x2. Any depth, integer too.
+    Mat all;
+    cv::vconcat(sc.srcPoints, all);
+    for (int depth : {CV_64F, CV_32F, CV_32S})
+        for (bool columns : {true, false})
+        {
+            SCOPED_TRACE(cv::format("depth %d, columns %d", depth, (int)columns));
+            Mat converted;
+            all.convertTo(converted, depth);
+            std::vector<Mat> rows;
+            for (int j = 0; j < converted.rows; j++)
+                rows.push_back(columns ? Mat(converted.row(j).t()) : converted.row(j).clone());
+            const std::string msg = errorMessage([&]() { run(rows, sc.dstPoints); });
+            EXPECT_NE(msg.find("srcPoints: " + expected), std::string::npos) << msg;
+            EXPECT_NE(msg.find(single), std::string::npos) << msg;
+            EXPECT_EQ(msg.find("srcPoints[0]"), std::string::npos) << msg;
+            const std::string msgDst = errorMessage([&]() { runPlain(sc.srcPoints, rows); });
+            EXPECT_NE(msgDst.find("dstPoints: " + expected), std::string::npos) << msgDst;
+        }
+    // A genuine list of sets with a one-point set among others keeps the per-set message.
+    std::vector<Mat> src = sc.srcPoints, dst = sc.dstPoints;
+    src[1] = sc.srcPoints[1].row(0).t();
+    EXPECT_REJECTED(run(src, dst), "srcPoints[1]");
+}
+
 TEST(MultiHomography_BadInput, point_counts)
 {
     const SyntheticScene sc = scene();
@@ -165,28 +215,46 @@ TEST(MultiHomography_BadInput, shapes_and_types)
     src[0] = sc.srcPoints[0].t();
     EXPECT_REJECTED(run(src, sc.dstPoints), "srcPoints[0]");
 
-    // Integer and 8-bit coordinates.
+    // 8-bit, 16-bit and half-float coordinates (CV_32S is accepted, as by cv::findHomography:
+    // MultiHomography_Api.integer_points_agree_with_double).
     std::vector<Mat> dst = sc.dstPoints;
-    sc.dstPoints[2].convertTo(dst[2], CV_32S);
-    EXPECT_REJECTED(run(sc.srcPoints, dst), "dstPoints[2]");
     sc.dstPoints[2].convertTo(dst[2], CV_8U);
     EXPECT_REJECTED(run(sc.srcPoints, dst), "dstPoints[2]");
+    sc.dstPoints[2].convertTo(dst[2], CV_16S);
+    EXPECT_REJECTED(run(sc.srcPoints, dst), "dstPoints[2]");
     src = sc.srcPoints;
-    sc.srcPoints[1].convertTo(src[1], CV_32S);
+    sc.srcPoints[1].convertTo(src[1], CV_16U);
     src[1] = src[1].reshape(2);
     EXPECT_REJECTED(run(src, sc.dstPoints), "srcPoints[1]");
+    sc.srcPoints[1].convertTo(src[1], CV_16F);
+    EXPECT_REJECTED(run(src, sc.dstPoints), "srcPoints[1]");
+    // The message lists the accepted depths.
+    sc.dstPoints[2].convertTo(dst[2], CV_8U);
+    EXPECT_NE(errorMessage([&]() { run(sc.srcPoints, dst); }).find("CV_32S/CV_32F/CV_64F"),
+              std::string::npos);
 
-    // Vectors of the wrong point types.
+    // Integer points (CV_32S, Nx2 and Nx1x2, vector<Point>) are accepted.
     std::vector<std::vector<Point2i> > ints(3);
     std::vector<std::vector<Point3f> > threeD(3);
+    std::vector<std::vector<Point3i> > threeDi(3);
     for (int k = 0; k < 3; k++)
         for (int j = 0; j < sc.srcPoints[k].rows; j++)
         {
             const Point2d p(sc.srcPoints[k].at<double>(j, 0), sc.srcPoints[k].at<double>(j, 1));
             ints[k].push_back(Point2i((int)p.x, (int)p.y));
             threeD[k].push_back(Point3f((float)p.x, (float)p.y, 1.f));
+            threeDi[k].push_back(Point3i((int)p.x, (int)p.y, 1));
         }
-    EXPECT_REJECTED(run(ints, sc.dstPoints), "srcPoints[0]");
+    EXPECT_NO_THROW(run(ints, sc.dstPoints));
+    dst = sc.dstPoints;
+    sc.dstPoints[2].convertTo(dst[2], CV_32S);
+    EXPECT_NO_THROW(run(sc.srcPoints, dst));
+    dst[2] = dst[2].reshape(2);
+    EXPECT_NO_THROW(run(sc.srcPoints, dst));
+    // ... but not with 3 coordinates.
+    EXPECT_REJECTED(run(threeDi, sc.dstPoints), "srcPoints[0]");
+
+    // Vectors of the wrong point types.
     EXPECT_REJECTED(run(threeD, sc.dstPoints), "srcPoints[0]");
 }
 
