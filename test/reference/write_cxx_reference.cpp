@@ -134,7 +134,7 @@ int main(int argc, char** argv)
               masksDropping(sc.srcPoints, 0), sc.homographies);
     p = RefineHomographiesParams();
     p.method = REFINE_HOMOGRAPHIES_BUNDLE;
-    p.cameraMatrix1 = (Mat_<double>(3, 3) << 500, 0, 0, 0, 500, 0, 0, 0, 1);
+    p.cameraMatrix1 = Mat(Matx33d(500, 0, 0, 0, 500, 0, 0, 0, 1));
     p.cameraMatrix2 = p.cameraMatrix1;
     writeCase(fs, "bundle_calibrated", sc.srcPoints, sc.dstPoints, p, true);
     // (8) also from the true t, and the model test with a fallback that fires (significance

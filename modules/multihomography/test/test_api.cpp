@@ -548,7 +548,7 @@ TEST(MultiHomography_Api, permuting_planes_permutes_outputs)
 Mat similarity(double angle, double scale, double tx, double ty)
 {
     const double c = scale * std::cos(angle), s = scale * std::sin(angle);
-    return (Mat_<double>(3, 3) << c, -s, tx, s, c, ty, 0, 0, 1);
+    return Mat(Matx33d(c, -s, tx, s, c, ty, 0, 0, 1));
 }
 
 std::vector<Mat> transformed(const std::vector<Mat>& sets, const Mat& S)

@@ -477,10 +477,10 @@ TEST(MultiHomography_BadInput, initial_homographies)
     bad = Ht;
     bad[2] = Mat::zeros(3, 3, CV_64F);
     EXPECT_REJECTED(run(sc.srcPoints, sc.dstPoints, p, noArray(), bad), "initialHomographies[2]");
-    bad[2] = (Mat_<double>(3, 3) << 1, 0, 0, 0, 1, 0, 0, 0, 0);
+    bad[2] = Mat(Matx33d(1, 0, 0, 0, 1, 0, 0, 0, 0));
     EXPECT_REJECTED(run(sc.srcPoints, sc.dstPoints, p, noArray(), bad), "initialHomographies[2]");
     // Rank 1 up to rounding: singular for any practical purpose.
-    const Mat u = (Mat_<double>(3, 1) << 0.3, -1.7, 0.9), v = (Mat_<double>(3, 1) << 2.1, 0.7, 1.3);
+    const Mat u = Mat(Vec3d(0.3, -1.7, 0.9)), v = Mat(Vec3d(2.1, 0.7, 1.3));
     bad[2] = u * v.t();
     EXPECT_REJECTED(run(sc.srcPoints, sc.dstPoints, p, noArray(), bad), "initialHomographies[2]");
 }
@@ -574,8 +574,8 @@ double relativeDifference(const std::vector<Mat>& A, const std::vector<Mat>& B)
 //! both views: S^-1 H S with S = [a 0 b; 0 a b; 0 0 1].
 std::vector<Mat> undoAffine(const std::vector<Mat>& H, double a, double b)
 {
-    const Mat S = (Mat_<double>(3, 3) << a, 0, b, 0, a, b, 0, 0, 1);
-    const Mat Sinv = (Mat_<double>(3, 3) << 1 / a, 0, -b / a, 0, 1 / a, -b / a, 0, 0, 1);
+    const Mat S = Mat(Matx33d(a, 0, b, 0, a, b, 0, 0, 1));
+    const Mat Sinv = Mat(Matx33d(1 / a, 0, -b / a, 0, 1 / a, -b / a, 0, 0, 1));
     std::vector<Mat> out;
     for (const Mat& h : H)
         out.push_back(Sinv * h * S);

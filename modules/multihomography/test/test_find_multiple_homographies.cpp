@@ -184,8 +184,9 @@ TEST(MultiHomography_FindMultiple, moving_object_is_not_a_plane)
     for (int j = 0; j < 40; j++)
     {
         const Vec3d x(ux(rng), uy(rng), 1), y = Hmove * x;
-        Mat a = (Mat_<double>(1, 2) << x[0], x[1]);
-        Mat b = (Mat_<double>(1, 2) << y[0] / y[2] + g(rng), y[1] / y[2] + g(rng));
+        Mat a = Mat(Matx12d(x[0], x[1]));
+        const double gx = g(rng), gy = g(rng);  // drawn in this order
+        Mat b = Mat(Matx12d(y[0] / y[2] + gx, y[1] / y[2] + gy));
         src.push_back(a);
         dst.push_back(b);
         truth.push_back(-1);
@@ -306,17 +307,17 @@ TEST(MultiHomography_FindMultiple, bad_input)
 
 TEST(MultiHomography_FindMultiple, misclassification_metric)
 {
-    const Mat truth = (Mat_<int>(8, 1) << 0, 0, 1, 1, 1, 2, 2, 0);
+    const Mat truth = Mat(Matx<int, 8, 1>(0, 0, 1, 1, 1, 2, 2, 0));
     // Renamed classes, outliers as a class like any other: no error.
-    const Mat renamed = (Mat_<int>(8, 1) << -1, -1, 5, 5, 5, 3, 3, -1);
+    const Mat renamed = Mat(Matx<int, 8, 1>(-1, -1, 5, 5, 5, 3, 3, -1));
     EXPECT_EQ(labelMisclassification(renamed, truth), 0.0);
     // One point moved, one class merged into another.
-    const Mat moved = (Mat_<int>(8, 1) << -1, -1, 5, 5, 3, 3, 3, -1);
+    const Mat moved = Mat(Matx<int, 8, 1>(-1, -1, 5, 5, 3, 3, 3, -1));
     EXPECT_DOUBLE_EQ(labelMisclassification(moved, truth), 1.0 / 8);
-    const Mat merged = (Mat_<int>(8, 1) << -1, -1, 5, 5, 5, 5, 5, -1);
+    const Mat merged = Mat(Matx<int, 8, 1>(-1, -1, 5, 5, 5, 5, 5, -1));
     EXPECT_DOUBLE_EQ(labelMisclassification(merged, truth), 2.0 / 8);
     // More classes than the reference: the extra ones count as wrong.
-    const Mat split = (Mat_<int>(8, 1) << 9, 8, 5, 5, 5, 3, 3, 7);
+    const Mat split = Mat(Matx<int, 8, 1>(9, 8, 5, 5, 5, 3, 3, 7));
     EXPECT_DOUBLE_EQ(labelMisclassification(split, truth), 2.0 / 8);
     // Symmetric in its arguments.
     EXPECT_DOUBLE_EQ(labelMisclassification(truth, split), 2.0 / 8);

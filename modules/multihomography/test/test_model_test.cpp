@@ -74,7 +74,7 @@ TEST(MultiHomography_ModelTest, statistic_dof_and_p_value)
     // Calibrated: K = diag(s, s, 1), read off P1 = K R1 [I | -C1] (R1's rows have unit norm).
     RefineHomographiesParams pc = params(REFINE_HOMOGRAPHIES_BUNDLE);
     const double f = cv::norm(sc.P1.row(0).colRange(0, 3)) / cv::norm(sc.P1.row(2).colRange(0, 3));
-    pc.cameraMatrix1 = (Mat_<double>(3, 3) << f, 0, 0, 0, f, 0, 0, 0, 1);
+    pc.cameraMatrix1 = Mat(Matx33d(f, 0, 0, 0, f, 0, 0, 0, 1));
     pc.cameraMatrix2 = pc.cameraMatrix1.clone();
     refineHomographies(sc.srcPoints, sc.dstPoints, H, r, pc);
     EXPECT_EQ(15, r.modelTestDof);

@@ -195,7 +195,7 @@ TEST(MultiHomography_SyntheticScene, t_is_the_epipole)
         const SyntheticScene s = generateSyntheticScene(defaultParams(), seed);
         const Vec3d t = toVec3(s.t);
         const Vec3d C1 = cameraCenter(s.P1), C2 = cameraCenter(s.P2);
-        Mat C1h = (Mat_<double>(4, 1) << C1[0], C1[1], C1[2], 1);
+        Mat C1h = Mat(Vec4d(C1[0], C1[1], C1[2], 1));
         const Vec3d e2 = toVec3(Mat(s.P2 * C1h));
         // Same direction and sign.
         EXPECT_NEAR(1.0, e2.dot(t) / cv::norm(e2), 1e-12) << "seed " << seed;
@@ -247,7 +247,7 @@ TEST(MultiHomography_SyntheticScene, geometry_follows_the_protocol)
         // front of both cameras.
         for (const Mat* P : {&s.P1, &s.P2})
         {
-            const Vec3d y = toVec3(Mat(*P * (Mat_<double>(4, 1) << 0, 0, 40, 1)));
+            const Vec3d y = toVec3(Mat(*P * Mat(Vec4d(0, 0, 40, 1))));
             EXPECT_GT(y[2], 0);
             EXPECT_LT(std::hypot(y[0], y[1]) / y[2], 1e-9);
             // K = diag(s, s, 1) and R orthonormal: the left 3x3 is s R up to the last row.
@@ -482,7 +482,7 @@ TEST(MultiHomography_SyntheticScene, error_index_bad_input)
     EXPECT_THROW(homographyErrorIndex(Mat::eye(2, 3, CV_64F), src, dst), cv::Exception);
     EXPECT_THROW(homographyErrorIndex(Mat::eye(3, 3, CV_32S), src, dst), cv::Exception);
     EXPECT_THROW(homographyErrorIndex(Mat::zeros(3, 3, CV_64F), src, dst), cv::Exception);
-    Mat singular = (Mat_<double>(3, 3) << 1, 2, 3, 2, 4, 6, 0, 0, 1);
+    Mat singular = Mat(Matx33d(1, 2, 3, 2, 4, 6, 0, 0, 1));
     EXPECT_THROW(homographyErrorIndex(singular, src, dst), cv::Exception);
     Mat nanH = I.clone();
     nanH.at<double>(0, 1) = std::numeric_limits<double>::quiet_NaN();
