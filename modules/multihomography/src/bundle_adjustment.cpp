@@ -280,8 +280,12 @@ Matx33d checkedInverse(const Matx33d& H, size_t k, const char* func)
 {
     if (!checkRange(H))
         CV_Error(Error::StsBadArg, cv::format("%s: homography %d is not finite", func, (int)k));
-    const double f = norm(H);
-    if (!(f > 0) || std::abs(determinant(H * (1 / f))) < 1e-14)
+    // Singular when its inverse would keep fewer than about 4 significant digits: the smallest
+    // singular value below 1e-12 of the largest (a test on the determinant would also reject
+    // invertible but strongly anisotropic homographies, e.g. a poor DLT of a noisy plane).
+    Vec3d w;
+    SVD::compute(H, w, SVD::NO_UV);
+    if (!(w[0] > 0) || w[2] < 1e-12 * w[0])
         CV_Error(Error::StsBadArg, cv::format("%s: homography %d is singular", func, (int)k));
     return H.inv();
 }

@@ -300,8 +300,10 @@ struct CV_EXPORTS_W_SIMPLE RefineHomographiesReport
 
 /** @brief Jointly refines the homographies of several planes seen in the same two views.
 
-@param srcPoints One point set per plane in the first view: for each plane an Nx2 or Nx1x2
-CV_32F/CV_64F Mat, or a std::vector<Point2f> / std::vector<Point2d>, N >= 4.
+@param srcPoints One point set per plane in the first view (a vector with one element per plane,
+not a single array): for each plane an Nx2 or Nx1x2 CV_32S/CV_32F/CV_64F Mat, or a
+std::vector<Point> / std::vector<Point2f> / std::vector<Point2d>, N >= 4 (integer coordinates are
+read as double, as findHomography does).
 @param dstPoints The corresponding points in the second view, same layout and counts.
 @param homographies Output: one 3x3 CV_64F homography per plane, \f$x' \sim \mathcal{H}_i x\f$
 (srcPoints to dstPoints, as findHomography), scaled so that \f$h_{33} = 1\f$ when
@@ -431,8 +433,8 @@ struct CV_EXPORTS_W_SIMPLE MultipleHomographiesParams
 
 /** @brief Finds the planes among the matches of two views and their jointly refined homographies.
 
-@param srcPoints Matches in the first view: an Nx2 or Nx1x2 CV_32F/CV_64F array or a
-std::vector<Point2f> / std::vector<Point2d>.
+@param srcPoints Matches in the first view: an Nx2 or Nx1x2 CV_32S/CV_32F/CV_64F array or a
+std::vector<Point> / std::vector<Point2f> / std::vector<Point2d>.
 @param dstPoints The corresponding points of the second view, same layout and count.
 @param homographies Output: one 3x3 CV_64F homography per plane found,
 \f$x' \sim \mathcal{H}_k x\f$, ordered by decreasing number of points, scaled as
