@@ -24,7 +24,8 @@ if(NOT TARGET Eigen3::Eigen)
 endif()
 if(NOT DEFINED OPENCV_MODULE_${MH_GEOMETRY_MODULE}_LOCATION
    OR (DEFINED BUILD_${MH_GEOMETRY_MODULE} AND NOT BUILD_${MH_GEOMETRY_MODULE}))
-    list(APPEND MH_MISSING "the OpenCV module ${MH_GEOMETRY_MODULE} (not built in this configuration)")
+    list(APPEND MH_MISSING
+         "the OpenCV module ${MH_GEOMETRY_MODULE} (not built in this configuration)")
 endif()
 if(MH_MISSING AND NOT (DEFINED BUILD_opencv_multihomography AND NOT BUILD_opencv_multihomography))
     message(FATAL_ERROR "multihomography needs ${MH_MISSING}; "

@@ -61,7 +61,8 @@ Errors errors(double ratio, int seeds, Estimator estimate, double sigma = 1.0)
         multihomography::SyntheticSceneParams sp;
         sp.ratio = ratio;
         sp.sigma = sigma;
-        const multihomography::SyntheticScene sc = multihomography::generateSyntheticScene(sp, seed);
+        const multihomography::SyntheticScene sc =
+            multihomography::generateSyntheticScene(sp, seed);
         const std::vector<Mat> H = estimate(sc);
         for (int k = 0; k < 3; k++)
         {

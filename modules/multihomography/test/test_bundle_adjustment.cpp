@@ -392,7 +392,8 @@ TEST(MultiHomography_BundleAdjustment, start_that_cannot_be_evaluated)
     EXPECT_EQ(std::numeric_limits<double>::infinity(), r.initialCost);
     EXPECT_EQ(std::numeric_limits<double>::infinity(), r.finalCost);
     ASSERT_EQ(3u, r.homographies.size());
-    EXPECT_LT(cv::norm(r.homographies[0] * (1 / cv::norm(r.homographies[0])) - A * (1 / cv::norm(A))),
+    EXPECT_LT(cv::norm(r.homographies[0] * (1 / cv::norm(r.homographies[0])) -
+                       A * (1 / cv::norm(A))),
               1e-12);
 }
 

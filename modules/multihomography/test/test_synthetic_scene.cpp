@@ -351,9 +351,11 @@ TEST(MultiHomography_SyntheticScene, noise_level_changes_only_the_noise_magnitud
     for (int k = 0; k < 3; k++)
     {
         const double f = k == 2 ? 6 : 2;
-        EXPECT_LT(cv::norm(Mat(b.srcPoints[k] - b.cleanSrc[k]) - f * (a.srcPoints[k] - a.cleanSrc[k])),
+        EXPECT_LT(cv::norm(Mat(b.srcPoints[k] - b.cleanSrc[k]) -
+                           f * (a.srcPoints[k] - a.cleanSrc[k])),
                   1e-9);
-        EXPECT_LT(cv::norm(Mat(b.dstPoints[k] - b.cleanDst[k]) - f * (a.dstPoints[k] - a.cleanDst[k])),
+        EXPECT_LT(cv::norm(Mat(b.dstPoints[k] - b.cleanDst[k]) -
+                           f * (a.dstPoints[k] - a.cleanDst[k])),
                   1e-9);
     }
     // sigma = 0: the noisy points are the clean ones.
