@@ -11,44 +11,44 @@
 
 namespace cv { namespace multihomography { namespace detail {
 
-Eigen::Matrix<double, 3, 9> dltRows(const Eigen::Vector2d& x, const Eigen::Vector2d& xp)
+Eigen::Matrix<double, 2, 9> dltRows(const Eigen::Vector2d& x, const Eigen::Vector2d& xp)
 {
     const Eigen::RowVector3d X(x.x(), x.y(), 1.0);
-    Eigen::Matrix<double, 3, 9> A = Eigen::Matrix<double, 3, 9>::Zero();
-    // (11): [0, -x^T, x2' x^T; x^T, 0, -x1' x^T; -x2' x^T, x1' x^T, 0]
+    Eigen::Matrix<double, 2, 9> A = Eigen::Matrix<double, 2, 9>::Zero();
+    // (11): [0, -x^T, x2' x^T; x^T, 0, -x1' x^T; -x2' x^T, x1' x^T, 0], first two rows only.
+    // The third row is -x1' (row 1) - x2' (row 2) (x3' = 1): stacking it adds no constraint but
+    // re-weights each correspondence by its own coordinates, which biases the algebraic fit.
+    // Rows 1 and 2 are independent whenever x3' != 0, always true after normalization.
     A.block<1, 3>(0, 3) = -X;
     A.block<1, 3>(0, 6) = xp.y() * X;
     A.block<1, 3>(1, 0) = X;
     A.block<1, 3>(1, 6) = -xp.x() * X;
-    A.block<1, 3>(2, 0) = -xp.y() * X;
-    A.block<1, 3>(2, 3) = xp.x() * X;
     return A;
 }
 
 Eigen::MatrixXd dltDesignMatrix(const PlanePoints& plane)
 {
     const int p = plane.size();
-    Eigen::MatrixXd A(3 * p, 9);
+    Eigen::MatrixXd A(2 * p, 9);
     for (int j = 0; j < p; j++)
-        A.block<3, 9>(3 * j, 0) = dltRows(plane.src.col(j), plane.dst.col(j));
+        A.block<2, 9>(2 * j, 0) = dltRows(plane.src.col(j), plane.dst.col(j));
     return A;
 }
 
-Eigen::Matrix<double, 3, 4> dltResidualJacobian(const Eigen::Matrix3d& H,
+Eigen::Matrix<double, 2, 4> dltResidualJacobian(const Eigen::Matrix3d& H,
                                                 const Eigen::Vector2d& x,
                                                 const Eigen::Vector2d& xp)
 {
-    // r = (-a2 + x2' a3, a1 - x1' a3, -x2' a1 + x1' a2) with a = H (x1, x2, 1)^T
+    // r = (-a2 + x2' a3, a1 - x1' a3) with a = H (x1, x2, 1)^T (the two rows of dltRows)
     const Eigen::Vector3d a = H * Eigen::Vector3d(x.x(), x.y(), 1.0);
-    Eigen::Matrix<double, 3, 4> G;
+    Eigen::Matrix<double, 2, 4> G;
     for (int k = 0; k < 2; k++)
     {
         const Eigen::Vector3d da = H.col(k);
-        G.col(k) << -da[1] + xp.y() * da[2], da[0] - xp.x() * da[2],
-                    -xp.y() * da[0] + xp.x() * da[1];
+        G.col(k) << -da[1] + xp.y() * da[2], da[0] - xp.x() * da[2];
     }
-    G.col(2) << 0, -a[2], a[1];
-    G.col(3) << a[2], 0, -a[0];
+    G.col(2) << 0, -a[2];
+    G.col(3) << a[2], 0;
     return G;
 }
 
@@ -59,11 +59,14 @@ NullVector leastRightSingularVector(const Eigen::MatrixXd& B)
     const Eigen::VectorXd& s = svd.singularValues();
     const Eigen::MatrixXd& V = svd.matrixV();
     NullVector out;
-    // JacobiSVD of a matrix with fewer rows than columns still returns k singular values.
+    // JacobiSVD returns min(rows, k) singular values: with two rows per correspondence, 4
+    // points give an 8 x 9 matrix and 8 of them (the ninth, of V's last column, is 0). With
+    // fewer than k - 1 rows the null space is not one-dimensional.
+    const Eigen::Index ns = s.size();
     out.x = V.col(k - 1);
     out.normalPinv = Eigen::MatrixXd::Zero(k, k);
-    out.conditioning = (k >= 2 && s[0] > 0) ? s[k - 2] / s[0] : 0.0;
-    for (Eigen::Index i = 0; i + 1 < k; i++)
+    out.conditioning = (k >= 2 && ns >= k - 1 && s[0] > 0) ? s[k - 2] / s[0] : 0.0;
+    for (Eigen::Index i = 0; i + 1 < k && i < ns; i++)
         if (s[i] > 0)
             out.normalPinv += V.col(i) * V.col(i).transpose() / (s[i] * s[i]);
     return out;
@@ -88,9 +91,9 @@ Eigen::MatrixXd nullVectorCovariance(const PlanePoints& plane, const Eigen::Matr
     for (int j = 0; j < plane.size(); j++)
     {
         const Eigen::MatrixXd Bj = dltRows(plane.src.col(j), plane.dst.col(j)) * U;
-        const Eigen::Matrix<double, 3, 4> G =
+        const Eigen::Matrix<double, 2, 4> G =
             dltResidualJacobian(H, plane.src.col(j), plane.dst.col(j));
-        const Eigen::Matrix3d Mj = G * pi.asDiagonal() * G.transpose();
+        const Eigen::Matrix2d Mj = G * pi.asDiagonal() * G.transpose();
         middle.noalias() += Bj.transpose() * Mj * Bj;
     }
     return sigma * sigma * null.normalPinv * middle * null.normalPinv;
@@ -121,10 +124,9 @@ Vector9d sampsonRefinedHomography(const PlanePoints& plane, const Vector9d& h0, 
         Matrix9d N = Matrix9d::Zero();
         for (int j = 0; j < plane.size(); j++)
         {
-            const Eigen::Matrix<double, 2, 9> A =
-                dltRows(plane.src.col(j), plane.dst.col(j)).topRows<2>();
+            const Eigen::Matrix<double, 2, 9> A = dltRows(plane.src.col(j), plane.dst.col(j));
             const Eigen::Matrix<double, 2, 4> G =
-                dltResidualJacobian(H, plane.src.col(j), plane.dst.col(j)).topRows<2>();
+                dltResidualJacobian(H, plane.src.col(j), plane.dst.col(j));
             const Eigen::Matrix2d C = G * pi.asDiagonal() * G.transpose();
             if (C.determinant() > 0)
                 N.noalias() += A.transpose() * C.inverse() * A;

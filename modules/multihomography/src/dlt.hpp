@@ -10,14 +10,18 @@
 
 namespace cv { namespace multihomography { namespace detail {
 
-//! The 3x9 block (11) of one correspondence x -> x': A_j h = x' x (H x) with x = (x1, x2, 1).
-Eigen::Matrix<double, 3, 9> dltRows(const Eigen::Vector2d& x, const Eigen::Vector2d& xp);
+//! The two independent rows of the block (11) of one correspondence x -> x':
+//! A_j h = the first two components of x' x (H x), x = (x1, x2, 1), x' = (x1', x2', 1). The
+//! third component is -x1' (first) - x2' (second): a combination weighted by the point's own
+//! coordinates, left out as in cv::findHomography (stacking it biases the algebraic fit).
+Eigen::Matrix<double, 2, 9> dltRows(const Eigen::Vector2d& x, const Eigen::Vector2d& xp);
 
-//! The stacked 3p x 9 design matrix (12).
+//! The stacked 2p x 9 design matrix (12), two rows (11) per correspondence.
 Eigen::MatrixXd dltDesignMatrix(const PlanePoints& plane);
 
-//! Jacobian of the algebraic residual A_j h with respect to (x1, x2, x1', x2') at fixed h.
-Eigen::Matrix<double, 3, 4> dltResidualJacobian(const Eigen::Matrix3d& H,
+//! Jacobian (2x4) of the algebraic residual A_j h (the two rows of dltRows) with respect to
+//! (x1, x2, x1', x2') at fixed h.
+Eigen::Matrix<double, 2, 4> dltResidualJacobian(const Eigen::Matrix3d& H,
                                                 const Eigen::Vector2d& x,
                                                 const Eigen::Vector2d& xp);
 
@@ -51,14 +55,14 @@ Eigen::MatrixXd nullVectorCovariance(const PlanePoints& plane, const Eigen::Matr
                                      const NullVector& null, double sigma, double s, double sp);
 
 /** Sum of the Sampson errors of H over the plane, in pixels^2: each correspondence contributes
-\f$r_j^T (G_j \Pi^0_j G_j^T)^{-1} r_j\f$ with \f$r_j\f$ the first two rows of \f$A_j h\f$ and
+\f$r_j^T (G_j \Pi^0_j G_j^T)^{-1} r_j\f$ with \f$r_j = A_j h\f$ (the two rows of (11)) and
 \f$\Pi^0_j = diag(s^2, s^2, s'^2, s'^2)\f$. Its expectation is \f$\sigma^2 (2p - 8)\f$ at the
 DLT estimate (first order), which gives the noise estimate of planeSigma. */
 double sampsonSum(const PlanePoints& plane, const Eigen::Matrix3d& H, double s, double sp);
 
 /** The homography minimizing the Sampson error of the plane (approximately: iteratively
 reweighted DLT, each iteration the least eigenvector of \f$\sum_j A_j^T C_j^{-1} A_j\f$ with
-\f$C_j = G_j \Pi^0_j G_j^T\f$ at the previous estimate, first two rows of (11)), starting at h.
+\f$C_j = G_j \Pi^0_j G_j^T\f$ at the previous estimate, the two rows of (11)), starting at h.
 The algebraic DLT of a small or strongly perspective plane can be far from the Sampson
 minimum; the noise level and the consistency tests must be measured from the minimum. Returns
 the homography (unit norm) and, in `sampson`, its Sampson error. */

@@ -13,7 +13,8 @@ namespace cv { namespace multihomography { namespace detail {
 //! Orthonormal basis of the homography subspace span[u, U_t] of a Core solution.
 Matrix94d subspaceBasis(const CoreModel& m);
 
-//! Subspace-constrained DLT (15)-(16): x = least right singular vector of A U, so that
+//! Subspace-constrained DLT (15)-(16): x = least right singular vector of A U (A the 2p x 9
+//! design matrix (12), two rows per correspondence), so that
 //! h = U x; the NullVector of A U also feeds nullVectorCovariance with the same U.
 NullVector subspaceConstrainedDlt(const PlanePoints& plane, const Eigen::MatrixXd& U);
 

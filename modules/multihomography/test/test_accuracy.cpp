@@ -266,6 +266,109 @@ TEST_P(MultiHomography_RefinementAccuracy, bundle_and_ml_against_dlt)
 INSTANTIATE_TEST_CASE_P(Ratio, MultiHomography_RefinementAccuracy,
                         ::testing::Values(1.0, 3.0, 5.0));
 
+// DLT parity (issue 14): the module's DLT uses the two independent rows of (11) per
+// correspondence, as cv::findHomography(src, dst, 0) does, so on the protocol of Sect. 5.1.1
+// (3 planes x 20 points, sigma = 1, r = 1, 200 seeded scenes) its error index (20) must be no
+// larger than findHomography's, plane by plane, in mean and in median. Slack: a relative 1e-3,
+// for the last-bit differences of two implementations of the same estimator (normalization
+// and SVD); the three-row DLT was ~8 % worse, far outside it.
+TEST(MultiHomography_Accuracy, dlt_parity_with_findHomography)
+{
+    const int seeds = 200;
+    const double slack = 1e-3;
+    const Errors dlt = errors(1.0, seeds, [](const multihomography::SyntheticScene& s) {
+        return refine(s, REFINE_HOMOGRAPHIES_DLT, true);
+    });
+    const Errors fh = errors(1.0, seeds, [](const multihomography::SyntheticScene& s) {
+        std::vector<Mat> H;
+        for (size_t k = 0; k < s.srcPoints.size(); k++)
+            H.push_back(cv::findHomography(s.srcPoints[k], s.dstPoints[k], 0));
+        return H;
+    });
+    EXPECT_EQ(dlt.singular + fh.singular, 0);
+    for (int k = 0; k < 3; k++)
+    {
+        std::printf("plane %d: DLT mean %.5f median %.5f | findHomography(0) mean %.5f median "
+                    "%.5f | ratio of means %.5f\n", k + 1, mean(dlt.perPlane[k]),
+                    median(dlt.perPlane[k]), mean(fh.perPlane[k]), median(fh.perPlane[k]),
+                    mean(dlt.perPlane[k]) / mean(fh.perPlane[k]));
+        EXPECT_LE(mean(dlt.perPlane[k]), (1 + slack) * mean(fh.perPlane[k])) << "plane " << k + 1;
+        EXPECT_LE(median(dlt.perPlane[k]), (1 + slack) * median(fh.perPlane[k]))
+            << "plane " << k + 1;
+    }
+}
+
+// SUBSPACE against BA-GT-0 (issue 14): with the two-row DLT the proposed method's mean error
+// index (20), over all planes of all scenes, is within 1 % of bundle adjustment (18) started
+// from the truth at sigma = 1 and within 2 % at sigma = 2.5. n planes x 20 points, the third
+// plane (when n >= 3) r times noisier; seeded scenes.
+struct SubspaceVsTruthCase
+{
+    int planes;
+    double sigma, ratio;
+    int scenes;
+    double bound;  // allowed relative excess of the SUBSPACE mean over the BA-GT-0 mean
+};
+
+void PrintTo(const SubspaceVsTruthCase& c, std::ostream* os)
+{
+    *os << c.planes << " planes, sigma " << c.sigma << ", r " << c.ratio << ", " << c.scenes
+        << " scenes";
+}
+
+class MultiHomography_SubspaceVsTruth : public ::testing::TestWithParam<SubspaceVsTruthCase>
+{
+};
+
+TEST_P(MultiHomography_SubspaceVsTruth, subspace_mean_near_ba_gt0)
+{
+    const SubspaceVsTruthCase c = GetParam();
+    std::vector<double> sub, ba;
+    int singular = 0;
+    for (int seed = 0; seed < c.scenes; seed++)
+    {
+        multihomography::SyntheticSceneParams sp;
+        sp.numPlanes = c.planes;
+        sp.sigma = c.sigma;
+        sp.ratio = c.ratio;
+        if (c.planes < 3)
+            sp.noisyPlane = -1;
+        const multihomography::SyntheticScene sc = multihomography::generateSyntheticScene(sp, seed);
+        const std::vector<Mat> Hs = refine(sc, REFINE_HOMOGRAPHIES_SUBSPACE, true);
+        const std::vector<Mat> Hb = bundleFromTruth(sc);
+        for (int k = 0; k < c.planes; k++)
+        {
+            try
+            {
+                const double es =
+                    multihomography::homographyErrorIndex(Hs[k], sc.cleanSrc[k], sc.cleanDst[k]);
+                const double eb =
+                    multihomography::homographyErrorIndex(Hb[k], sc.cleanSrc[k], sc.cleanDst[k]);
+                sub.push_back(es);
+                ba.push_back(eb);
+            }
+            catch (const cv::Exception&)
+            {
+                singular++;
+            }
+        }
+    }
+    const double ratio = mean(sub) / mean(ba);
+    std::printf("%d planes, sigma %.1f, r %g, %d scenes: SUBSPACE mean %.5f (median %.5f), "
+                "BA-GT-0 mean %.5f (median %.5f): %.4fx (bound %.2fx)\n", c.planes, c.sigma,
+                c.ratio, c.scenes, mean(sub), median(sub), mean(ba), median(ba), ratio,
+                1 + c.bound);
+    EXPECT_EQ(singular, 0);
+    EXPECT_LE(ratio, 1 + c.bound);
+}
+
+INSTANTIATE_TEST_CASE_P(Configurations, MultiHomography_SubspaceVsTruth, ::testing::Values(
+    SubspaceVsTruthCase{3, 1.0, 1.0, 60, 0.01}, SubspaceVsTruthCase{3, 1.0, 3.0, 60, 0.01},
+    SubspaceVsTruthCase{3, 1.0, 5.0, 60, 0.01}, SubspaceVsTruthCase{3, 2.5, 1.0, 60, 0.02},
+    SubspaceVsTruthCase{3, 2.5, 5.0, 60, 0.02}, SubspaceVsTruthCase{2, 1.0, 1.0, 60, 0.01},
+    SubspaceVsTruthCase{4, 1.0, 1.0, 60, 0.01}, SubspaceVsTruthCase{5, 1.0, 1.0, 60, 0.01},
+    SubspaceVsTruthCase{8, 1.0, 1.0, 40, 0.01}));
+
 } // namespace
 
 } // namespace opencv_test

@@ -83,14 +83,14 @@ TEST(MultiHomography_Numerics, dlt_residual_jacobian_matches_finite_differences)
         for (int k = 0; k < 9; k++)
             H.data()[k] = g(rng);
         Eigen::Vector4d e(g(rng), g(rng), g(rng), g(rng));
-        const Eigen::Matrix<double, 3, 4> J = dltResidualJacobian(H, e.head<2>(), e.tail<2>());
+        const Eigen::Matrix<double, 2, 4> J = dltResidualJacobian(H, e.head<2>(), e.tail<2>());
         const double step = 1e-6;
         for (int c = 0; c < 4; c++)
         {
             Eigen::Vector4d ep = e, em = e;
             ep[c] += step;
             em[c] -= step;
-            const Eigen::Vector3d fd =
+            const Eigen::Vector2d fd =
                 (dltRows(ep.head<2>(), ep.tail<2>()) * vecRowMajor(H) -
                  dltRows(em.head<2>(), em.tail<2>()) * vecRowMajor(H)) / (2 * step);
             EXPECT_LT((fd - J.col(c)).norm(), 1e-8 * (1 + fd.norm()));
