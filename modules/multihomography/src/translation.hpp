@@ -43,10 +43,11 @@ struct TranslationEstimate
 the C_M-weighted rank-3 approximation of M (Appendix E's objective, minimized on the Grassmann
 manifold as Manton et al.: weighted_low_rank.hpp), S (5) and its left null vector (Appendix C).
 With `weighted` false, the plain SVD null space of M is used. M is built from the pairs of
-selectPairs(covariances, maxPlanes): its weighted null space costs O(C(maxPlanes, 2)^2) memory,
-and the default bound keeps it at 30 x 6 with a 180 x 180 C_M whatever the number of planes.
-test_translation_pairs.cpp measures what the bound costs in accuracy against all pairs. */
-const int kMaxPlanesInM = 5;
+selectPairs(covariances, maxPlanes): its weighted null space costs O(C(maxPlanes, 2)^2) memory
+and more time, and the default bound keeps it at 9 x 6 with a 54 x 54 C_M whatever the number of
+planes. This t only starts (8): from 3 planes it is a worse start than from 5 or all, but the
+final estimate is not worse and (8) is 4x faster at 5 planes (test_translation_pairs.cpp). */
+const int kMaxPlanesInM = 3;
 TranslationEstimate translationFromHomographies(const std::vector<Vector9d>& h,
                                                 const std::vector<Matrix9d>& covariances,
                                                 bool weighted, int maxPlanes = kMaxPlanesInM);

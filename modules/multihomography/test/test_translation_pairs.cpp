@@ -91,34 +91,43 @@ void translationErrors(const SyntheticScene& sc, const std::vector<int>& bounds,
     }
 }
 
-// 8 planes: M from the 5 best planes (10 pairs) against all 28 pairs, weighted as in SUBSPACE
-// and unweighted.
+// 8 planes: M from the kMaxPlanesInM (3) best planes (3 pairs, the default) and from the 5 best
+// (10 pairs) against all 28 pairs, weighted as in SUBSPACE and unweighted. This t only starts
+// the minimization of (8). From 5 planes it is as good as from all pairs; from 3 it is a worse
+// start (weighted: median 0.233 against 0.128 rad), but SUBSPACE's final homographies are not
+// worse: its mean error index over 100 seeded scenes per cell, against BA-GT-0, is 1.029x
+// against 1.033x (the bound of 5) at 4 planes, 1.039x against 1.050x at 5, 1.109x against
+// 1.183x at 5 planes with the third 3 times noisier, and unchanged at 12 planes (next test),
+// while (8) at 5 planes costs a quarter of the time (perf_refine).
 TEST(MultiHomography_TranslationPairs, bounded_m_costs_little_against_all_pairs)
 {
     const int scenes = 60, n = 8;
-    const std::vector<int> bounds = {kMaxPlanesInM, n};
+    const std::vector<int> bounds = {kMaxPlanesInM, 5, n};
     for (bool weighted : {true, false})
     {
         std::mt19937_64 rng(606);
         std::vector<std::vector<double> > errors(bounds.size());
         for (int s = 0; s < scenes; s++)
             translationErrors(manyPlaneScene(n, rng), bounds, weighted, errors);
-        const double bounded = median(errors[0]), all = median(errors[1]);
+        const double byDefault = median(errors[0]), bounded = median(errors[1]);
+        const double all = median(errors[2]);
         int worse = 0, better = 0;
         for (int s = 0; s < scenes; s++)
         {
-            worse += errors[0][s] > 2 * errors[1][s];
-            better += errors[1][s] > 2 * errors[0][s];
+            worse += errors[1][s] > 2 * errors[2][s];
+            better += errors[2][s] > 2 * errors[1][s];
         }
         std::printf("  t error (%s), %d planes, median over %d scenes: M of %d planes %.4f rad, "
-                    "of all %d planes %.4f rad; bounded > 2x worse in %d scenes, > 2x better in "
-                    "%d\n", weighted ? "weighted" : "plain SVD", n, scenes, kMaxPlanesInM,
-                    bounded, n, all, worse, better);
-        // The bound may lose a little: fewer pairs, fewer equations. It must not lose much.
+                    "of 5 planes %.4f rad, of all %d planes %.4f rad; 5 planes > 2x worse than "
+                    "all in %d scenes, > 2x better in %d\n", weighted ? "weighted" : "plain SVD",
+                    n, scenes, kMaxPlanesInM, byDefault, bounded, n, all, worse, better);
+        // The bound of 5 may lose a little: fewer pairs, fewer equations. It must not lose much.
         EXPECT_LT(bounded, 1.25 * all) << "weighted " << weighted;
         EXPECT_LE(worse, better + scenes / 10) << "weighted " << weighted;
-        // And the test can tell: t is recovered far better than a random direction (~1 rad).
-        EXPECT_LT(bounded, 0.3) << "weighted " << weighted;
+        // The default bound's t is a start: worse, but within 2x and far better than a random
+        // direction (~1 rad), which is what the test can tell.
+        EXPECT_LT(byDefault, 2.0 * all) << "weighted " << weighted;
+        EXPECT_LT(byDefault, 0.3) << "weighted " << weighted;
     }
 }
 
