@@ -56,7 +56,7 @@ double trimmedMean(std::vector<double> v)
 // True when some plane of the scene is REFINE_HOMOGRAPHIES_PLANE_UNDETERMINED (its points on a
 // line up to the noise): the documented status says no method's homography for it can be
 // trusted, and one such plane (seed 156 at r = 5: error 2347 px, its DLT's 4.95) decides a mean.
-bool someplaneUndetermined(const multihomography::SyntheticScene& sc)
+bool anyPlaneUndetermined(const multihomography::SyntheticScene& sc)
 {
     RefineHomographiesParams p;
     p.method = REFINE_HOMOGRAPHIES_DLT;
@@ -67,7 +67,7 @@ bool someplaneUndetermined(const multihomography::SyntheticScene& sc)
 }
 
 // The error index (20) of every plane of `seeds` scenes of Sect. 5.1.1 (3 planes x 20 points,
-// the third r times noisier). With `determinedOnly`, scenes that someplaneUndetermined are left
+// the third r times noisier). With `determinedOnly`, scenes that anyPlaneUndetermined are left
 // out (counted in `skipped`).
 template <typename Estimator>
 Errors errors(double ratio, int seeds, Estimator estimate, double sigma = 1.0,
@@ -81,7 +81,7 @@ Errors errors(double ratio, int seeds, Estimator estimate, double sigma = 1.0,
         sp.sigma = sigma;
         const multihomography::SyntheticScene sc =
             multihomography::generateSyntheticScene(sp, seed);
-        if (determinedOnly && someplaneUndetermined(sc))
+        if (determinedOnly && anyPlaneUndetermined(sc))
         {
             m.skipped++;
             continue;
@@ -408,21 +408,23 @@ TEST_P(MultiHomography_SubspaceVsTruth, subspace_mean_near_ba_gt0)
     EXPECT_LE(ratio, 1 + c.bound);
 }
 
-// Met (60 seeded scenes each, issue 14's bounds): 3 planes sigma 1 r 1 (1.0026x) and 2 planes
-// sigma 1 (0.9917x).
+// Met (60 seeded scenes each, issue 14's bounds): 3 planes sigma 1 r 1 (1.0026x), 2 planes
+// sigma 1 (0.9917x) and 4 planes sigma 1 (1.0070x; 1.0140x while M came from 5 planes).
 INSTANTIATE_TEST_CASE_P(Configurations, MultiHomography_SubspaceVsTruth, ::testing::Values(
-    SubspaceVsTruthCase{3, 1.0, 1.0, 60, 0.01}, SubspaceVsTruthCase{2, 1.0, 1.0, 60, 0.01}));
+    SubspaceVsTruthCase{3, 1.0, 1.0, 60, 0.01}, SubspaceVsTruthCase{2, 1.0, 1.0, 60, 0.01},
+    SubspaceVsTruthCase{4, 1.0, 1.0, 60, 0.01}));
 
-// NOT met with the two-row DLT alone, kept at the issue's bounds and disabled (run them with
+// NOT met, kept at the issue's bounds and disabled (run them with
 // --gtest_also_run_disabled_tests). Measured on these seeds (SUBSPACE mean / BA-GT-0 mean):
-// 3 planes sigma 1 r 3: 1.158x, r 5: 1.120x; sigma 2.5 r 1: 1.119x, r 5: 2.999x; 4 planes
-// sigma 1: 1.014x; 5 planes: 1.019x. The medians are closer (r 3: 1.031x); the means are pulled
-// by a few scenes where SUBSPACE fails on one plane. 8 planes x 20 points: generateSyntheticScene
-// cannot place them with its default parameters (seed 0), so that configuration is not run.
+// 3 planes sigma 1 r 3: 1.158x, r 5: 1.120x; sigma 2.5 r 1: 1.119x, r 5: 2.999x; 5 planes
+// sigma 1: 1.016x. The medians are closer (r 3: 1.031x); the means are pulled by a few scenes
+// where (8) ends away from the truth's minimum (doc/method.md, "DLT rows"). 8 planes x 20
+// points: generateSyntheticScene cannot place them with its default parameters (seed 0), so
+// that configuration is not run.
 INSTANTIATE_TEST_CASE_P(DISABLED_NotMet, MultiHomography_SubspaceVsTruth, ::testing::Values(
     SubspaceVsTruthCase{3, 1.0, 3.0, 60, 0.01}, SubspaceVsTruthCase{3, 1.0, 5.0, 60, 0.01},
     SubspaceVsTruthCase{3, 2.5, 1.0, 60, 0.02}, SubspaceVsTruthCase{3, 2.5, 5.0, 60, 0.02},
-    SubspaceVsTruthCase{4, 1.0, 1.0, 60, 0.01}, SubspaceVsTruthCase{5, 1.0, 1.0, 60, 0.01}));
+    SubspaceVsTruthCase{5, 1.0, 1.0, 60, 0.01}));
 
 } // namespace
 
