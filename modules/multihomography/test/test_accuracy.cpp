@@ -3,6 +3,7 @@
 // of this distribution and at http://opencv.org/license.html.
 
 #include "test_precomp.hpp"
+#include "test_common.hpp"
 
 // Statistics on the synthetic protocol of Sect. 5.1.1 (3 planes, 20 points each, sigma = 1,
 // the third plane r times noisier): the paper's method against the independent normalized DLT,
@@ -20,6 +21,7 @@ namespace opencv_test {
 namespace {
 
 using namespace cv;
+using mhtest::median;
 
 // Error index (20) of one estimator over the seeds: planes 1-2 and plane 3 separately.
 struct Errors
@@ -36,12 +38,6 @@ double mean(const std::vector<double>& v)
     for (double x : v)
         s += x;
     return s / v.size();
-}
-
-double median(std::vector<double> v)
-{
-    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-    return v[v.size() / 2];
 }
 
 // Mean of the lowest 95 %: the plain DLT of a small plane under strong noise fails now and then

@@ -459,18 +459,17 @@ TEST(MultiHomography_Api, sigmas_and_consistency_statistics)
         consistency.insert(consistency.end(), r.report.planeConsistency.begin(),
                            r.report.planeConsistency.end());
     }
-    std::sort(consistency.begin(), consistency.end());
-    const double median = consistency[consistency.size() / 2];
+    const double middle = median(consistency);
     std::printf("[api] mean estimated / true sigma per plane over %d scenes: %.3f %.3f %.3f; "
                 "median planeConsistency %.3f, largest %.1f\n", scenes, ratio[0], ratio[1],
-                ratio[2], median, consistency.back());
+                ratio[2], middle, *std::max_element(consistency.begin(), consistency.end()));
     for (int k = 0; k < 3; k++)
         EXPECT_NEAR(1.0, ratio[k], 0.3) << "plane " << k;
     // chi^2_5 (median 4.35) when the subspace is known; less since it is fitted to the same
     // data. The median, since one scene whose subspace is wrong (seed 104: 209 and 3780, its
     // planes flagged REFINE_HOMOGRAPHIES_INCONSISTENT_PLANE) decides the mean (34.5).
-    EXPECT_GT(median, 0.5);
-    EXPECT_LT(median, 4.35);
+    EXPECT_GT(middle, 0.5);
+    EXPECT_LT(middle, 4.35);
 }
 
 // ---------------------------------------------------------------------------------------------

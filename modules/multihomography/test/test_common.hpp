@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/multihomography/synthetic.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -19,6 +20,13 @@ namespace mhtest {
 using namespace cv;
 
 //! Same size, type and bytes.
+//! The upper median (element size / 2 in order) of a non-empty sample.
+inline double median(std::vector<double> v)
+{
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+}
+
 inline bool bitIdentical(const Mat& a, const Mat& b)
 {
     if (a.size != b.size || a.type() != b.type())
