@@ -21,31 +21,48 @@ double chiSquareUpperTail(double x, double dof)
     return 0.5 * std::erfc(z / std::sqrt(2.0));
 }
 
-bool singleHomographyExplains(const std::vector<PlanePoints>& planes, const PlanePoints& all,
-                              const std::vector<double>& separateSampson,
-                              const std::vector<double>& sigmas, double s, double sp,
-                              DltResult& joint, double& jointSampson)
+SingleHomographyTest singleHomographyTest(const std::vector<PlanePoints>& planes,
+                                          const PlanePoints& all,
+                                          const std::vector<double>& separateSampson,
+                                          const std::vector<double>& sigmas, double s, double sp)
 {
-    const int n = (int)planes.size();
-    joint = estimateDlt(all);
-    const Eigen::Matrix3d H = unvecRowMajor(joint.h);
-    double statistic = 0, single = 0;
-    bool exact = true;
-    for (int i = 0; i < n; i++)
+    SingleHomographyTest t;
+    t.planes = (int)planes.size();
+    t.joint = estimateDlt(all);
+    const Eigen::Matrix3d H = unvecRowMajor(t.joint.h);
+    t.statistic = 0;
+    t.jointSampson = 0;
+    t.noiseFree = true;
+    for (int i = 0; i < t.planes; i++)
     {
         const double si = sampsonSum(planes[i], H, s, sp);
-        single += si;
+        t.jointSampson += si;
         if (sigmas[i] > 0)
         {
-            exact = false;
-            statistic += (si - separateSampson[i]) / (sigmas[i] * sigmas[i]);
+            t.noiseFree = false;
+            t.statistic += (si - separateSampson[i]) / (sigmas[i] * sigmas[i]);
         }
     }
-    jointSampson = single;
     // Rounding level of a Sampson error in pixels^2: coordinates are O(1) after normalization.
-    if (exact)
-        return single <= 1e-20 * all.size() / (s * s);
-    return statistic < chiSquareQuantile(8.0 * (n - 1), 3.09);
+    t.exactFit = t.noiseFree && t.jointSampson <= 1e-20 * all.size() / (s * s);
+    return t;
+}
+
+bool SingleHomographyTest::keptAgainstSeparate() const
+{
+    if (noiseFree)
+        return exactFit;
+    return statistic < chiSquareQuantile(8.0 * (planes - 1), 3.09);
+}
+
+bool SingleHomographyTest::keptAgainstSharedMotion(const std::vector<double>& consistencies) const
+{
+    if (noiseFree)
+        return exactFit;
+    double excess = statistic;
+    for (double c : consistencies)
+        excess -= c;
+    return excess < chiSquareQuantile(3.0 * planes - 1, 3.09);
 }
 
 }}} // namespace cv::multihomography::detail

@@ -336,84 +336,19 @@ struct JointState
     std::vector<CoreModel> solutions; // (8) from each initialization, in f
 };
 
-Estimates estimateJointly(const std::vector<PlanePoints>& pixelPlanes,
-                          const std::vector<PlaneDlt>& dlts,
-                          const std::vector<Eigen::Matrix3d>& initialHomographies,
-                          const RefineHomographiesParams& params,
-                          RefineHomographiesReport& report, JointState* state = nullptr)
+// Steps 4 to 6 of SUBSPACE in the joint frame f: the Core problem (8) from the DLTs h (with
+// their covariances, inflated here for inconsistent planes), then the subspace-constrained DLT
+// (15)-(16) of every plane.
+Estimates estimateSubspace(const Frame& f, const PlanePoints& all,
+                           const std::vector<PlaneDlt>& dlts, const NoiseLevels& nl,
+                           const std::vector<Vector9d>& h, std::vector<Matrix9d> cov,
+                           const std::vector<Eigen::Matrix3d>& initialHomographies,
+                           const RefineHomographiesParams& params,
+                           RefineHomographiesReport& report, JointState* state)
 {
-    const int n = (int)pixelPlanes.size();
-    // Step 1: the joint frame.
-    Frame f;
-    if (!jointNormalization(pixelPlanes, f.T, f.Tp))
-        checkPlaneDetermined(0, 0);
-    report.normalization.resize(2);
-    eigen2cv(f.T, report.normalization[0]);
-    eigen2cv(f.Tp, report.normalization[1]);
-    const std::vector<PlanePoints> planes = normalizePlanes(pixelPlanes, f.T, f.Tp);
-
-    if (state)
-    {
-        state->f = f;
-        state->planes = planes;
-    }
-
-    // Step 2a: normalized DLT of every plane with its covariance, in the joint frame.
-    const NoiseLevels nl = sampsonNoiseLevels(dlts);
-    report.sigmas = nl.sigma;
-    std::vector<Vector9d> h(n);
-    std::vector<Matrix9d> cov(n);
-    std::vector<double> separateSampson(n);
-    for (int i = 0; i < n; i++)
-    {
-        const HomographyEstimate e = inFrame(dltEstimate(dlts[i].points, dlts[i].dlt,
-                                                         dlts[i].frame, nl.weightSigma[i]),
-                                             dlts[i].frame, f);
-        h[i] = e.h;
-        cov[i] = e.covariance;
-        separateSampson[i] = dlts[i].sampson;
-    }
-
-    const PlanePoints all = concatenatePlanes(planes);
-    DltResult joint;
-    double jointSampson = 0;
-    if (singleHomographyExplains(planes, all, separateSampson, nl.sigma, f.s(), f.sp(), joint,
-                                 jointSampson))
-    {
-        report.status |= REFINE_HOMOGRAPHIES_SINGLE_HOMOGRAPHY;
-        const double sigma = std::sqrt(jointSampson / std::max(1, 2 * all.size() - 8));
-        if (state)
-        {
-            state->single = true;
-            state->h.assign(1, joint.h);
-        }
-        return Estimates(n, inFrame(dltEstimate(all, joint, f, sigma), f, Frame::pixels()));
-    }
-
+    const int n = (int)h.size();
     Estimates out(n);
-    if (params.method == REFINE_HOMOGRAPHIES_RANK4)
-    {
-        // Naive rank-4 projection (Shashua & Avidan): SVD of the 9 x n matrix of homographies.
-        Eigen::MatrixXd H(9, n);
-        for (int i = 0; i < n; i++)
-            H.col(i) = h[i];
-        Eigen::JacobiSVD<Eigen::MatrixXd> svd(H, Eigen::ComputeThinU);
-        const Matrix94d U = svd.matrixU().leftCols<4>();
-        const Matrix9d P = U * U.transpose();
-        eigen2cv(Eigen::MatrixXd(U), report.subspace);
-        for (int i = 0; i < n; i++)
-        {
-            HomographyEstimate e;
-            e.h = P * h[i];
-            e.covariance = P * (cov[i] * (nl.sigma[i] * nl.sigma[i] /
-                                          (nl.weightSigma[i] * nl.weightSigma[i]))) * P;
-            out[i] = inFrame(e, f, Frame::pixels());
-        }
-        return out;
-    }
-
-    // Steps 3 and 4: the Core problem, then the subspace-constrained DLT (15)-(16) of every
-    // plane, solved in the plane's own frame (the basis mapped there) to give h = U x in the
+    // The constrained DLT of every plane is solved in the plane's own frame (the basis mapped there) to give h = U x in the
     // joint frame. The first-order covariance of a small plane far from the joint centroid can
     // be far too optimistic (its coefficients in the joint frame are barely determined), and
     // such a plane then drags the subspace. The check: restricted to the subspace, a plane
@@ -496,6 +431,99 @@ Estimates estimateJointly(const std::vector<PlanePoints>& pixelPlanes,
     }
     reportTranslation(f.Tp.inverse() * best.model.t, report);
     return out;
+}
+
+Estimates estimateJointly(const std::vector<PlanePoints>& pixelPlanes,
+                          const std::vector<PlaneDlt>& dlts,
+                          const std::vector<Eigen::Matrix3d>& initialHomographies,
+                          const RefineHomographiesParams& params,
+                          RefineHomographiesReport& report, JointState* state = nullptr)
+{
+    const int n = (int)pixelPlanes.size();
+    // Step 1: the joint frame.
+    Frame f;
+    if (!jointNormalization(pixelPlanes, f.T, f.Tp))
+        checkPlaneDetermined(0, 0);
+    report.normalization.resize(2);
+    eigen2cv(f.T, report.normalization[0]);
+    eigen2cv(f.Tp, report.normalization[1]);
+    const std::vector<PlanePoints> planes = normalizePlanes(pixelPlanes, f.T, f.Tp);
+
+    if (state)
+    {
+        state->f = f;
+        state->planes = planes;
+    }
+
+    // Step 2a: normalized DLT of every plane with its covariance, in the joint frame.
+    const NoiseLevels nl = sampsonNoiseLevels(dlts);
+    report.sigmas = nl.sigma;
+    std::vector<Vector9d> h(n);
+    std::vector<Matrix9d> cov(n);
+    std::vector<double> separateSampson(n);
+    for (int i = 0; i < n; i++)
+    {
+        const HomographyEstimate e = inFrame(dltEstimate(dlts[i].points, dlts[i].dlt,
+                                                         dlts[i].frame, nl.weightSigma[i]),
+                                             dlts[i].frame, f);
+        h[i] = e.h;
+        cov[i] = e.covariance;
+        separateSampson[i] = dlts[i].sampson;
+    }
+
+    // Step 3 (ours): one homography for every plane? Kept against separate homographies, it is
+    // tested again against the shared motion found by (8), a nested alternative with far fewer
+    // degrees of freedom (doc/method.md, "Step 3").
+    const PlanePoints all = concatenatePlanes(planes);
+    const SingleHomographyTest single =
+        singleHomographyTest(planes, all, separateSampson, nl.sigma, f.s(), f.sp());
+    auto singleEstimates = [&]() {
+        report.status |= REFINE_HOMOGRAPHIES_SINGLE_HOMOGRAPHY;
+        const double sigma = std::sqrt(single.jointSampson / std::max(1, 2 * all.size() - 8));
+        if (state)
+        {
+            state->single = true;
+            state->h.assign(1, single.joint.h);
+        }
+        return Estimates(n, inFrame(dltEstimate(all, single.joint, f, sigma), f,
+                                    Frame::pixels()));
+    };
+    const bool singleCandidate = single.keptAgainstSeparate();
+    if (singleCandidate && (single.noiseFree || params.method == REFINE_HOMOGRAPHIES_RANK4))
+        return singleEstimates();
+
+    if (params.method == REFINE_HOMOGRAPHIES_RANK4)
+    {
+        Estimates out(n);
+        // Naive rank-4 projection (Shashua & Avidan): SVD of the 9 x n matrix of homographies.
+        Eigen::MatrixXd H(9, n);
+        for (int i = 0; i < n; i++)
+            H.col(i) = h[i];
+        Eigen::JacobiSVD<Eigen::MatrixXd> svd(H, Eigen::ComputeThinU);
+        const Matrix94d U = svd.matrixU().leftCols<4>();
+        const Matrix9d P = U * U.transpose();
+        eigen2cv(Eigen::MatrixXd(U), report.subspace);
+        for (int i = 0; i < n; i++)
+        {
+            HomographyEstimate e;
+            e.h = P * h[i];
+            e.covariance = P * (cov[i] * (nl.sigma[i] * nl.sigma[i] /
+                                          (nl.weightSigma[i] * nl.weightSigma[i]))) * P;
+            out[i] = inFrame(e, f, Frame::pixels());
+        }
+        return out;
+    }
+
+    if (!singleCandidate)
+        return estimateSubspace(f, all, dlts, nl, h, cov, initialHomographies, params, report,
+                                state);
+    RefineHomographiesReport trial = report;
+    const Estimates joint = estimateSubspace(f, all, dlts, nl, h, cov, initialHomographies, params,
+                                           trial, state);
+    if (single.keptAgainstSharedMotion(trial.planeConsistency))
+        return singleEstimates();
+    report = trial;
+    return joint;
 }
 
 

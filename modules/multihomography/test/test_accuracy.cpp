@@ -343,7 +343,9 @@ TEST(MultiHomography_Accuracy, dlt_parity_with_findHomography)
 // SUBSPACE against BA-GT-0 (issue 14): with the two-row DLT the proposed method's mean error
 // index (20), over all planes of all scenes, is within 1 % of bundle adjustment (18) started
 // from the truth at sigma = 1 and within 2 % at sigma = 2.5. n planes x 20 points, the third
-// plane (when n >= 3) r times noisier; seeded scenes.
+// plane (when n >= 3) r times noisier; seeded scenes. As in the Sect. 5.1.1 tests above, scenes
+// with a PLANE_UNDETERMINED plane are left out (counted): no estimator's homography for such a
+// plane can be trusted, while BA-GT-0 keeps it near the truth it started from.
 struct SubspaceVsTruthCase
 {
     int planes;
@@ -366,7 +368,7 @@ TEST_P(MultiHomography_SubspaceVsTruth, subspace_mean_near_ba_gt0)
 {
     const SubspaceVsTruthCase c = GetParam();
     std::vector<double> sub, ba;
-    int singular = 0;
+    int singular = 0, skipped = 0;
     for (int seed = 0; seed < c.scenes; seed++)
     {
         multihomography::SyntheticSceneParams sp;
@@ -376,6 +378,11 @@ TEST_P(MultiHomography_SubspaceVsTruth, subspace_mean_near_ba_gt0)
         if (c.planes < 3)
             sp.noisyPlane = -1;
         const multihomography::SyntheticScene sc = multihomography::generateSyntheticScene(sp, seed);
+        if (anyPlaneUndetermined(sc))
+        {
+            skipped++;
+            continue;
+        }
         const std::vector<Mat> Hs = refine(sc, REFINE_HOMOGRAPHIES_SUBSPACE, true);
         const std::vector<Mat> Hb = bundleFromTruth(sc);
         for (int k = 0; k < c.planes; k++)
@@ -396,31 +403,33 @@ TEST_P(MultiHomography_SubspaceVsTruth, subspace_mean_near_ba_gt0)
         }
     }
     const double ratio = mean(sub) / mean(ba);
-    std::printf("%d planes, sigma %.1f, r %g, %d scenes: SUBSPACE mean %.5f (median %.5f), "
-                "BA-GT-0 mean %.5f (median %.5f): %.4fx (bound %.2fx)\n", c.planes, c.sigma,
-                c.ratio, c.scenes, mean(sub), median(sub), mean(ba), median(ba), ratio,
-                1 + c.bound);
+    std::printf("%d planes, sigma %.1f, r %g, %d scenes (%d left out): SUBSPACE mean %.5f "
+                "(median %.5f), BA-GT-0 mean %.5f (median %.5f): %.4fx (bound %.2fx)\n",
+                c.planes, c.sigma, c.ratio, c.scenes, skipped, mean(sub), median(sub), mean(ba),
+                median(ba), ratio, 1 + c.bound);
     EXPECT_EQ(singular, 0);
+    EXPECT_LE(skipped, c.scenes / 4);
     EXPECT_LE(ratio, 1 + c.bound);
 }
 
-// Met (60 seeded scenes each, issue 14's bounds): 3 planes sigma 1 r 1 (1.0026x), 2 planes
-// sigma 1 (0.9917x) and 4 planes sigma 1 (1.0070x; 1.0140x while M came from 5 planes).
+// Met (60 seeded scenes each, issue 14's bounds; SUBSPACE mean / BA-GT-0 mean): 3 planes sigma 1
+// r 1 (1.0008x), 2 planes sigma 1 (0.9809x), 4 planes sigma 1 (1.0048x), 5 planes sigma 1
+// (1.0084x), 3 planes sigma 2.5 r 1 (1.0150x; 1.060x while SINGLE_HOMOGRAPHY was decided
+// against separate homographies only, doc/method.md "Step 3").
 INSTANTIATE_TEST_CASE_P(Configurations, MultiHomography_SubspaceVsTruth, ::testing::Values(
     SubspaceVsTruthCase{3, 1.0, 1.0, 60, 0.01}, SubspaceVsTruthCase{2, 1.0, 1.0, 60, 0.01},
-    SubspaceVsTruthCase{4, 1.0, 1.0, 60, 0.01}));
+    SubspaceVsTruthCase{4, 1.0, 1.0, 60, 0.01}, SubspaceVsTruthCase{5, 1.0, 1.0, 60, 0.01},
+    SubspaceVsTruthCase{3, 2.5, 1.0, 60, 0.02}));
 
 // NOT met, kept at the issue's bounds and disabled (run them with
-// --gtest_also_run_disabled_tests). Measured on these seeds (SUBSPACE mean / BA-GT-0 mean):
-// 3 planes sigma 1 r 3: 1.158x, r 5: 1.120x; sigma 2.5 r 1: 1.119x, r 5: 2.999x; 5 planes
-// sigma 1: 1.016x. The medians are closer (r 3: 1.031x); the means are pulled by a few scenes
-// where (8) ends away from the truth's minimum (doc/method.md, "DLT rows"). 8 planes x 20
-// points: generateSyntheticScene cannot place them with its default parameters (seed 0), so
-// that configuration is not run.
+// --gtest_also_run_disabled_tests). Measured on these seeds: 3 planes sigma 1 r 3: 1.0135x,
+// r 5: 1.0385x; sigma 2.5 r 5: 1.2695x, with 29 of 60 scenes left out. The means are pulled by
+// a few scenes where both starts of (8) end in a minimum the start from the true t beats
+// (doc/method.md, "Step 6"). 8 planes x 20 points: generateSyntheticScene cannot place them with
+// its default parameters (seed 0), so that configuration is not run.
 INSTANTIATE_TEST_CASE_P(DISABLED_NotMet, MultiHomography_SubspaceVsTruth, ::testing::Values(
     SubspaceVsTruthCase{3, 1.0, 3.0, 60, 0.01}, SubspaceVsTruthCase{3, 1.0, 5.0, 60, 0.01},
-    SubspaceVsTruthCase{3, 2.5, 1.0, 60, 0.02}, SubspaceVsTruthCase{3, 2.5, 5.0, 60, 0.02},
-    SubspaceVsTruthCase{5, 1.0, 1.0, 60, 0.01}));
+    SubspaceVsTruthCase{3, 2.5, 5.0, 60, 0.02}));
 
 } // namespace
 

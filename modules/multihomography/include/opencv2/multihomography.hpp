@@ -121,7 +121,8 @@ enum RefineHomographiesStatus
 {
     REFINE_HOMOGRAPHIES_OK = 0,
     //! All planes are explained by one homography within the noise (pure rotation, or all
-    //! points on one plane): \f$t\f$ is undefined. Every plane receives the joint homography
+    //! points on one plane), against separate homographies and against the shared motion that
+    //! SUBSPACE finds: \f$t\f$ is undefined. Every plane receives the joint homography
     //! estimated from all points (BUNDLE and ML start their refinement from it instead, and
     //! clear the flag).
     REFINE_HOMOGRAPHIES_SINGLE_HOMOGRAPHY = 1,
