@@ -220,11 +220,12 @@ void validateParams(const RefineHomographiesParams& params, int n)
         CV_Error_(Error::StsBadArg, ("srcPoints: REFINE_HOMOGRAPHIES_RANK4 expects at least 5 "
                                      "planes, got %d", n));
     const int init = params.initialization;
-    const int allInits = REFINE_HOMOGRAPHIES_INIT_BOTH | REFINE_HOMOGRAPHIES_INIT_INITIAL;
-    if (init <= 0 || (init & ~allInits) != 0)
+    const int starts = REFINE_HOMOGRAPHIES_INIT_BOTH | REFINE_HOMOGRAPHIES_INIT_INITIAL;
+    if ((init & starts) == 0 || (init & ~(starts | REFINE_HOMOGRAPHIES_INIT_SPREAD)) != 0)
         CV_Error_(Error::StsBadArg, ("params.initialization: expected a non-empty combination "
                                      "of REFINE_HOMOGRAPHIES_INIT_HOMOGRAPHIES (1), "
-                                     "_INIT_EPIPOLE (2) and _INIT_INITIAL (4), got %d", init));
+                                     "_INIT_EPIPOLE (2) and _INIT_INITIAL (4), optionally with "
+                                     "_INIT_SPREAD (8), got %d", init));
     if (params.solver != REFINE_HOMOGRAPHIES_SOLVER_LM &&
         params.solver != REFINE_HOMOGRAPHIES_SOLVER_ALTERNATION)
         CV_Error_(Error::StsBadArg, ("params.solver: expected REFINE_HOMOGRAPHIES_SOLVER_LM (0) "

@@ -22,7 +22,7 @@ RefineHomographiesParams::RefineHomographiesParams()
     : method(REFINE_HOMOGRAPHIES_SUBSPACE),
       criteria(TermCriteria::COUNT + TermCriteria::EPS, 10000, 1e-10),
       weighted(true),
-      initialization(REFINE_HOMOGRAPHIES_INIT_BOTH),
+      initialization(REFINE_HOMOGRAPHIES_INIT_BOTH | REFINE_HOMOGRAPHIES_INIT_SPREAD),
       solver(REFINE_HOMOGRAPHIES_SOLVER_LM),
       inlierThreshold(3.0),
       bundleObjective(REFINE_HOMOGRAPHIES_TRANSFER_WEIGHTED),
@@ -237,6 +237,20 @@ const char* const kNoEpipoleForTwoPlanes =
     "srcPoints, dstPoints: with 2 planes the translation comes from the fundamental matrix, "
     "which these points do not determine (expected at least 8 points not all on one plane)";
 
+// The spread starts of REFINE_HOMOGRAPHIES_INIT_SPREAD: kSpreadStarts directions of t on a
+// Fibonacci lattice of the hemisphere t_z > 0 of the joint frame (t and -t are one start), tried
+// when the best objective (8) of the other starts is above the 0.9 quantile of chi^2_{5n-7}, its
+// distribution at the global minimum.
+const int kSpreadStarts = 3;
+const double kSpreadQuantileZ = 1.2816;
+
+Eigen::Vector3d spreadDirection(int k)
+{
+    const double z = (k + 0.5) / kSpreadStarts, r = std::sqrt(1 - z * z);
+    const double phi = k * CV_PI * (3 - std::sqrt(5.0));  // the golden angle
+    return Eigen::Vector3d(r * std::cos(phi), r * std::sin(phi), z);
+}
+
 // Core problem (8) from every available initialization; the lower objective wins. `epipole` is
 // null when that initialization is not wanted or not available; it does not depend on the
 // weights, so the caller computes it once for all reweighting rounds.
@@ -269,14 +283,17 @@ CoreSolution solveCore(const std::vector<Vector9d>& h, const std::vector<Matrix9
     const TermCriteria& c = params.criteria;
     const int maxIt = (c.type & TermCriteria::COUNT) ? c.maxCount : 10000;
     const double eps = (c.type & TermCriteria::EPS) ? c.epsilon : 0.0;
+    auto solveFrom = [&](const Eigen::Vector3d& t0) {
+        const CoreModel m0 = initialModel(h, t0);
+        return params.solver == REFINE_HOMOGRAPHIES_SOLVER_ALTERNATION
+                   ? solveCoreAlternation(h, w, m0, maxIt, eps)
+                   : solveCoreLM(h, w, m0, maxIt, eps);
+    };
     CoreSolution best;
     best.objective = std::numeric_limits<double>::infinity();
     for (const std::pair<int, Eigen::Vector3d>& start : starts)
     {
-        const CoreModel m0 = initialModel(h, start.second);
-        const CoreSolution sol = params.solver == REFINE_HOMOGRAPHIES_SOLVER_ALTERNATION
-                                     ? solveCoreAlternation(h, w, m0, maxIt, eps)
-                                     : solveCoreLM(h, w, m0, maxIt, eps);
+        const CoreSolution sol = solveFrom(start.second);
         if (solutions)
             solutions->push_back(sol.model);
         if (start.first == REFINE_HOMOGRAPHIES_INIT_HOMOGRAPHIES)
@@ -291,6 +308,21 @@ CoreSolution solveCore(const std::vector<Vector9d>& h, const std::vector<Matrix9
             report.initialization = start.first;
         }
     }
+    // Both starts can fall in the basin of a poor minimum (nearly lateral motion, where M and
+    // the fundamental matrix give poor directions): an improbably high objective calls for more.
+    if ((params.initialization & REFINE_HOMOGRAPHIES_INIT_SPREAD) &&
+        !(best.objective <= chiSquareQuantile(5.0 * n - 7, kSpreadQuantileZ)))
+        for (int k = 0; k < kSpreadStarts; k++)
+        {
+            const CoreSolution sol = solveFrom(spreadDirection(k));
+            // Only a distinctly lower minimum: the same one, reached again, leaves the winner.
+            if (!(sol.objective < best.objective * (1 - 1e-6)))
+                continue;
+            best = sol;
+            report.initialization = REFINE_HOMOGRAPHIES_INIT_SPREAD;
+            if (solutions)
+                solutions->push_back(sol.model);
+        }
     if (!best.converged)
         report.status |= REFINE_HOMOGRAPHIES_MAX_ITERATIONS;
     report.objective = best.objective;

@@ -935,7 +935,7 @@ TEST(MultiHomography_Api, two_planes_noisy)
 {
     const int scenes = 100;
     double sub = 0, dlt = 0;
-    int single = 0;
+    int single = 0, spread = 0;
     for (int seed = 0; seed < scenes; seed++)
     {
         const SyntheticScene sc = makeScene(200 + seed, 2, 1.0);
@@ -945,12 +945,14 @@ TEST(MultiHomography_Api, two_planes_noisy)
         dlt += meanErrorIndex(rd.H, sc) / scenes;
         if (rs.report.status & REFINE_HOMOGRAPHIES_SINGLE_HOMOGRAPHY)
             single++;
+        else if (rs.report.initialization == REFINE_HOMOGRAPHIES_INIT_SPREAD)
+            spread++;
         else
             EXPECT_EQ(REFINE_HOMOGRAPHIES_INIT_EPIPOLE, rs.report.initialization);
     }
     std::printf("[api] 2 planes, sigma 1, %d scenes: mean error index SUBSPACE %.4f, DLT %.4f "
-                "(ratio %.3f); %d flagged SINGLE_HOMOGRAPHY\n", scenes, sub, dlt, sub / dlt,
-                single);
+                "(ratio %.3f); %d flagged SINGLE_HOMOGRAPHY, %d won by a spread start\n", scenes,
+                sub, dlt, sub / dlt, single, spread);
     EXPECT_LE(sub, 1.1 * dlt);
 }
 

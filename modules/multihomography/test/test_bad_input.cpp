@@ -356,7 +356,8 @@ TEST(MultiHomography_BadInput, params)
     const int methods[] = {-1, 5, 100};
     for (int m : methods)
         EXPECT_REJECTED(run(sc.srcPoints, sc.dstPoints, withMethod(m)), "params.method");
-    const int inits[] = {0, 8, -1, 15};
+    // 8 (INIT_SPREAD) only adds starts to the others: alone it is no start.
+    const int inits[] = {0, 8, -1, 16, 31};
     for (int init : inits)
     {
         RefineHomographiesParams p;

@@ -98,13 +98,19 @@ enum RefineHomographiesInitialization
     //! \f$t\f$ as the epipole in the second view: the left null vector of the fundamental
     //! matrix estimated from all points by the normalized 8-point algorithm.
     REFINE_HOMOGRAPHIES_INIT_EPIPOLE = 2,
-    //! Run both and keep the result with the lower objective (8) (the default).
+    //! Run both and keep the result with the lower objective (8) (the default, with
+    //! REFINE_HOMOGRAPHIES_INIT_SPREAD).
     REFINE_HOMOGRAPHIES_INIT_BOTH = 3,
     //! \f$t\f$ from the caller's `initialHomographies` (the null space of their \f$M\f$, not
     //! weighted); needs \f$n \ge 3\f$. Meant for studies with the ground truth (Sect. 5.1.3 of
     //! @cite ChenSuter2009: the minimum of (8) reached from the true \f$t\f$ stands for the
     //! global one); combined with the other bits, the lowest objective (8) wins.
-    REFINE_HOMOGRAPHIES_INIT_INITIAL = 4
+    REFINE_HOMOGRAPHIES_INIT_INITIAL = 4,
+    //! Added to the others (on by default): when the lowest objective (8) they reach is above
+    //! the 0.9 quantile of \f$\chi^2_{5n-7}\f$ (improbable at the global minimum), 3 more starts
+    //! with \f$t\f$ spread over the sphere; a lower objective wins. Both starts above can fall in
+    //! the basin of a poor minimum, e.g. with nearly lateral motion.
+    REFINE_HOMOGRAPHIES_INIT_SPREAD = 8
 };
 
 //! Solvers of objective (8).
@@ -182,7 +188,8 @@ struct CV_EXPORTS_W_SIMPLE RefineHomographiesParams
     //! Weight (8) by the first-order covariances of the DLT homographies (true, the default) or
     //! use the plain Frobenius norm of the unit-norm homographies (false).
     CV_PROP_RW bool weighted;
-    //! Bit set of cv::RefineHomographiesInitialization; REFINE_HOMOGRAPHIES_INIT_BOTH by default.
+    //! Bit set of cv::RefineHomographiesInitialization; REFINE_HOMOGRAPHIES_INIT_BOTH |
+    //! REFINE_HOMOGRAPHIES_INIT_SPREAD by default.
     CV_PROP_RW int initialization;
     //! One of cv::RefineHomographiesSolver; REFINE_HOMOGRAPHIES_SOLVER_LM by default.
     CV_PROP_RW int solver;
@@ -244,7 +251,8 @@ struct CV_EXPORTS_W_SIMPLE RefineHomographiesReport
     //! Iterations of the solver of (8) for the winning initialization.
     CV_PROP_RW int iterations;
     //! The initialization that won: REFINE_HOMOGRAPHIES_INIT_HOMOGRAPHIES,
-    //! REFINE_HOMOGRAPHIES_INIT_EPIPOLE or REFINE_HOMOGRAPHIES_INIT_INITIAL; 0 when none ran.
+    //! REFINE_HOMOGRAPHIES_INIT_EPIPOLE, REFINE_HOMOGRAPHIES_INIT_INITIAL or
+    //! REFINE_HOMOGRAPHIES_INIT_SPREAD; 0 when none ran.
     CV_PROP_RW int initialization;
     //! Objective (8) reached from each initialization (-1 when that one did not run).
     CV_PROP_RW double objectiveFromHomographies;
