@@ -221,16 +221,11 @@ TEST_P(MultiHomography_AccuracyTable, subspace_median_below_dlt)
 INSTANTIATE_TEST_CASE_P(SigmaRatio, MultiHomography_AccuracyTable, ::testing::Values(
     std::make_tuple(0.5, 1.0), std::make_tuple(0.5, 3.0), std::make_tuple(0.5, 5.0),
     std::make_tuple(1.0, 1.0), std::make_tuple(1.0, 3.0), std::make_tuple(1.0, 5.0),
-    std::make_tuple(2.5, 1.0), std::make_tuple(2.5, 3.0)));
+    std::make_tuple(2.5, 1.0), std::make_tuple(2.5, 3.0), std::make_tuple(2.5, 5.0)));
 
-// NOT met since the DLT uses two rows per correspondence (issue 14), kept and disabled (run with
-// --gtest_also_run_disabled_tests): at sigma 2.5, r 5 (the noisy plane at 12.5 px) SUBSPACE's
-// median on planes 1-2 is 2.203 against the DLT's 2.134 (3.3 % worse; plane 3: 8.79 against
-// 11.33). The noisy plane drags the shared subspace; the consistency reweighting does not
-// catch it (its 0.99 or 0.95 quantile instead of 0.999 gives 2.168 and 2.113 but costs 0.6 %
-// and 2.9 % at sigma 1, r 1).
-INSTANTIATE_TEST_CASE_P(DISABLED_NotMet, MultiHomography_AccuracyTable,
-                        ::testing::Values(std::make_tuple(2.5, 5.0)));
+// sigma 2.5, r 5 (the noisy plane at 12.5 px) was not met with the two-row DLT alone: SUBSPACE's
+// median on planes 1-2 was 2.203 against the DLT's 2.134. With the second single-homography test
+// and the spread starts of (8) (issue 14), 2.039.
 
 // BUNDLE (18) and (17) from SUBSPACE and the ML refinement against the DLT, sigma = 1.
 std::vector<Mat> refineBy(const multihomography::SyntheticScene& sc, int method, int objective)

@@ -22,7 +22,7 @@ variable is unset). The file's layout (all matrices CV_64F unless said otherwise
           method: 2
           criteria: { type: 3, maxCount: 10000, epsilon: 1.0e-10 }
           weighted: 1
-          initialization: 3
+          initialization: 11
           solver: 0
           inlierThreshold: 3.
         srcPoints: [ <Nx2 or Nx1 2-channel matrix>, ... ]   # one per plane, CV_32F or CV_64F
@@ -379,6 +379,7 @@ class multihomography_api_test(MultihomographyTestCase):
         self.assertEqual(cv.REFINE_HOMOGRAPHIES_INIT_EPIPOLE, 2)
         self.assertEqual(cv.REFINE_HOMOGRAPHIES_INIT_BOTH, 3)
         self.assertEqual(cv.REFINE_HOMOGRAPHIES_INIT_INITIAL, 4)
+        self.assertEqual(cv.REFINE_HOMOGRAPHIES_INIT_SPREAD, 8)
         self.assertEqual(cv.REFINE_HOMOGRAPHIES_SOLVER_LM, 0)
         self.assertEqual(cv.REFINE_HOMOGRAPHIES_SOLVER_ALTERNATION, 1)
         self.assertEqual(cv.REFINE_HOMOGRAPHIES_OK, 0)
@@ -406,7 +407,8 @@ class multihomography_api_test(MultihomographyTestCase):
         self.assertEqual(tuple(p.criteria),
                          (cv.TERM_CRITERIA_COUNT + cv.TERM_CRITERIA_EPS, 10000, 1e-10))
         self.assertIs(p.weighted, True)
-        self.assertEqual(p.initialization, cv.REFINE_HOMOGRAPHIES_INIT_BOTH)
+        self.assertEqual(p.initialization,
+                         cv.REFINE_HOMOGRAPHIES_INIT_BOTH | cv.REFINE_HOMOGRAPHIES_INIT_SPREAD)
         self.assertEqual(p.solver, cv.REFINE_HOMOGRAPHIES_SOLVER_LM)
         self.assertEqual(p.inlierThreshold, 3.0)
         self.assertEqual(p.bundleObjective, cv.REFINE_HOMOGRAPHIES_TRANSFER_WEIGHTED)
@@ -620,12 +622,18 @@ class multihomography_results_test(MultihomographyTestCase):
         self.assertTrue(isinstance(r.objective, float) and r.objective >= 0.0)
         self.assertTrue(isinstance(r.iterations, int) and r.iterations >= 0)
         self.assertIn(r.initialization,
-                      (cv.REFINE_HOMOGRAPHIES_INIT_HOMOGRAPHIES, cv.REFINE_HOMOGRAPHIES_INIT_EPIPOLE))
+                      (cv.REFINE_HOMOGRAPHIES_INIT_HOMOGRAPHIES, cv.REFINE_HOMOGRAPHIES_INIT_EPIPOLE,
+                       cv.REFINE_HOMOGRAPHIES_INIT_SPREAD))
         both = (r.objectiveFromHomographies, r.objectiveFromEpipole)
         self.assertGreaterEqual(min(both), 0.0)
-        self.assert_approx(r.objective, min(both), rel=1e-9, abs=1e-12)
-        winner = both[0] if r.initialization == cv.REFINE_HOMOGRAPHIES_INIT_HOMOGRAPHIES else both[1]
-        self.assert_approx(r.objective, winner, rel=1e-9, abs=1e-12)
+        if r.initialization == cv.REFINE_HOMOGRAPHIES_INIT_SPREAD:
+            # a spread start wins only with a distinctly lower objective (8)
+            self.assertLess(r.objective, min(both))
+        else:
+            self.assert_approx(r.objective, min(both), rel=1e-9, abs=1e-12)
+            winner = (both[0] if r.initialization == cv.REFINE_HOMOGRAPHIES_INIT_HOMOGRAPHIES
+                      else both[1])
+            self.assert_approx(r.objective, winner, rel=1e-9, abs=1e-12)
         # per-plane sigmas and covariances
         sigmas = np.asarray(r.sigmas, dtype=np.float64).ravel()
         self.assertEqual(sigmas.shape, (n,))
