@@ -169,6 +169,47 @@ TEST(MultiHomography_TranslationPairs, subspace_beats_dlt_with_many_planes)
     EXPECT_LT(p, 0.95 * d);
 }
 
+// Issue 14 at 8 and 12 planes (20 points each, sigma 1, equal noise): SUBSPACE's mean error index
+// (20) over all planes is within 1 % of bundle adjustment (18) started from the true
+// homographies (BA-GT-0, here the module's BUNDLE from START_INITIAL). Measured (30 scenes):
+// 8 planes 1.0013x, 12 planes 1.0083x; the DLT is 1.48x and 1.55x.
+TEST(MultiHomography_TranslationPairs, subspace_near_ba_gt0_with_many_planes)
+{
+    for (int n : {8, 12})
+    {
+        std::mt19937_64 rng(608);
+        std::vector<double> sub, ba;
+        for (int s = 0; s < 30; s++)
+        {
+            const SyntheticScene sc = manyPlaneScene(n, rng);
+            std::vector<Mat> Hs, Hb;
+            refineHomographies(sc.srcPoints, sc.dstPoints, Hs);
+            RefineHomographiesParams pb;
+            pb.method = REFINE_HOMOGRAPHIES_BUNDLE;
+            pb.refinementStart = REFINE_HOMOGRAPHIES_START_INITIAL;
+            pb.inlierThreshold = 1e9;  // every point is an inlier of the true homographies
+            RefineHomographiesReport report;
+            refineHomographies(sc.srcPoints, sc.dstPoints, Hb, report, pb, noArray(),
+                               sc.homographies);
+            for (int k = 0; k < n; k++)
+            {
+                using cv::multihomography::homographyErrorIndex;
+                sub.push_back(homographyErrorIndex(Hs[k], sc.cleanSrc[k], sc.cleanDst[k]));
+                ba.push_back(homographyErrorIndex(Hb[k], sc.cleanSrc[k], sc.cleanDst[k]));
+            }
+        }
+        double ms = 0, mb = 0;
+        for (size_t i = 0; i < sub.size(); i++)
+        {
+            ms += sub[i] / sub.size();
+            mb += ba[i] / ba.size();
+        }
+        std::printf("  %d planes, 30 scenes: mean error index SUBSPACE %.4f, BA-GT-0 %.4f "
+                    "(%.4fx)\n", n, ms, mb, ms / mb);
+        EXPECT_LE(ms, 1.01 * mb) << n << " planes";
+    }
+}
+
 } // namespace
 
 } // namespace opencv_test
