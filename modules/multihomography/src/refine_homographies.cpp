@@ -368,9 +368,9 @@ struct JointState
     std::vector<CoreModel> solutions; // (8) from each initialization, in f
 };
 
-// Steps 4 to 6 of SUBSPACE in the joint frame f: the Core problem (8) from the DLTs h (with
-// their covariances, inflated here for inconsistent planes), then the subspace-constrained DLT
-// (15)-(16) of every plane.
+// Steps 4 to 8 of SUBSPACE (doc/method.md) in the joint frame f: the Core problem (8) from the
+// DLTs h (with their covariances, inflated here for inconsistent planes), then the
+// subspace-constrained DLT (15)-(16) of every plane and its consistency.
 Estimates estimateSubspace(const Frame& f, const PlanePoints& all,
                            const std::vector<PlaneDlt>& dlts, const NoiseLevels& nl,
                            const std::vector<Vector9d>& h, std::vector<Matrix9d> cov,
@@ -380,13 +380,13 @@ Estimates estimateSubspace(const Frame& f, const PlanePoints& all,
 {
     const int n = (int)h.size();
     Estimates out(n);
-    // The constrained DLT of every plane is solved in the plane's own frame (the basis mapped there) to give h = U x in the
-    // joint frame. The first-order covariance of a small plane far from the joint centroid can
-    // be far too optimistic (its coefficients in the joint frame are barely determined), and
-    // such a plane then drags the subspace. The check: restricted to the subspace, a plane
-    // loses 5 of its 8 degrees of freedom, so its Sampson error should grow by about
-    // sigma_i^2 chi^2_5. A plane above the 0.999 quantile has its covariance inflated by the
-    // excess, and (8) is solved again (at most kRounds times).
+    // The constrained DLT of every plane is solved in the plane's own frame (the basis mapped
+    // there) to give h = U x in the joint frame. The first-order covariance of a small plane far
+    // from the joint centroid can be far too optimistic (its coefficients in the joint frame are
+    // barely determined), and such a plane then drags the subspace. The check: restricted to
+    // the subspace, a plane loses 5 of its 8 degrees of freedom, so its Sampson error should
+    // grow by about sigma_i^2 chi^2_5. A plane above the 0.999 quantile has its covariance
+    // inflated by the excess, and (8) is solved again (at most kRounds times).
     const int kRounds = 10;
     const double kExpected = 5.0, kThreshold = consistencyThreshold();
     Eigen::Vector3d epipole;

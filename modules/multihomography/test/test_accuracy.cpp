@@ -372,7 +372,8 @@ TEST_P(MultiHomography_SubspaceVsTruth, subspace_mean_near_ba_gt0)
         sp.ratio = c.ratio;
         if (c.planes < 3)
             sp.noisyPlane = -1;
-        const multihomography::SyntheticScene sc = multihomography::generateSyntheticScene(sp, seed);
+        const multihomography::SyntheticScene sc =
+            multihomography::generateSyntheticScene(sp, seed);
         if (anyPlaneUndetermined(sc))
         {
             skipped++;
@@ -420,7 +421,8 @@ TEST(MultiHomography_SubspaceStarts, spread_starts_lower_the_mean_error)
         multihomography::SyntheticSceneParams sp;
         sp.numPlanes = 4;
         sp.ratio = 3.0;
-        const multihomography::SyntheticScene sc = multihomography::generateSyntheticScene(sp, seed);
+        const multihomography::SyntheticScene sc =
+            multihomography::generateSyntheticScene(sp, seed);
         if (anyPlaneUndetermined(sc))
         {
             skipped++;
