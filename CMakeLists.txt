@@ -36,7 +36,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres REQUIRED)
 
 set(MH_MODULE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/modules/multihomography)
-file(GLOB MH_SOURCES CONFIGURE_DEPENDS ${MH_MODULE_DIR}/src/*.cpp)
+file(GLOB_RECURSE MH_SOURCES CONFIGURE_DEPENDS ${MH_MODULE_DIR}/src/*.cpp)
 
 # The sources are compiled once; the shared library and the tests (which also reach the
 # internal headers in src/) link the same objects.

@@ -5,7 +5,7 @@
 #ifndef OPENCV_MULTIHOMOGRAPHY_INPUT_VALIDATION_HPP
 #define OPENCV_MULTIHOMOGRAPHY_INPUT_VALIDATION_HPP
 
-#include "plane_data.hpp"
+#include "types.hpp"
 
 namespace cv { namespace multihomography { namespace detail {
 

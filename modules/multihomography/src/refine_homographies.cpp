@@ -3,14 +3,14 @@
 // of this distribution and at http://opencv.org/license.html.
 
 #include "precomp.hpp"
-#include "core_objective.hpp"
-#include "degeneracy.hpp"
-#include "bundle_adjustment.hpp"
-#include "dlt.hpp"
+#include "subspace/core_objective.hpp"
+#include "subspace/degeneracy.hpp"
+#include "refinement/bundle_adjustment.hpp"
+#include "subspace/dlt.hpp"
 #include "input_validation.hpp"
-#include "normalization.hpp"
-#include "subspace_dlt.hpp"
-#include "translation.hpp"
+#include "subspace/normalization.hpp"
+#include "subspace/subspace_dlt.hpp"
+#include "subspace/translation.hpp"
 
 #include <opencv2/core/eigen.hpp>
 #include <Eigen/Eigenvalues>

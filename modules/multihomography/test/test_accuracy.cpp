@@ -11,7 +11,7 @@
 
 #include <opencv2/multihomography.hpp>
 
-#include "bundle_adjustment.hpp"
+#include "refinement/bundle_adjustment.hpp"
 
 #include <algorithm>
 #include <tuple>

@@ -4,7 +4,7 @@
 
 #include "test_precomp.hpp"
 
-#include "bundle_adjustment.hpp"
+#include "refinement/bundle_adjustment.hpp"
 #include "opencv2/multihomography/synthetic.hpp"
 
 #include "opencv2/multihomography/opencv_compat.hpp"

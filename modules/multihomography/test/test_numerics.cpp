@@ -11,12 +11,12 @@
 #include <opencv2/multihomography.hpp>
 #include <opencv2/core/eigen.hpp>
 
-#include "core_objective.hpp"
-#include "degeneracy.hpp"
-#include "dlt.hpp"
-#include "normalization.hpp"
-#include "translation.hpp"
-#include "weighted_low_rank.hpp"
+#include "subspace/core_objective.hpp"
+#include "subspace/degeneracy.hpp"
+#include "subspace/dlt.hpp"
+#include "subspace/normalization.hpp"
+#include "subspace/translation.hpp"
+#include "subspace/weighted_low_rank.hpp"
 
 #include <random>
 

@@ -15,9 +15,9 @@
 #include <Eigen/Dense>
 #include <opencv2/core/eigen.hpp>
 
-#include "dlt.hpp"
-#include "normalization.hpp"
-#include "translation.hpp"
+#include "subspace/dlt.hpp"
+#include "subspace/normalization.hpp"
+#include "subspace/translation.hpp"
 #include "scene_builder.hpp"
 
 #include <algorithm>

@@ -3,8 +3,8 @@
 // of this distribution and at http://opencv.org/license.html.
 
 #include "precomp.hpp"
-#include "plane_parallax.hpp"
-#include "plane_proposals.hpp"
+#include "discovery/plane_parallax.hpp"
+#include "discovery/plane_proposals.hpp"
 
 #include <algorithm>
 #include <cmath>

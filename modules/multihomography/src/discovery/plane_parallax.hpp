@@ -5,7 +5,7 @@
 #ifndef OPENCV_MULTIHOMOGRAPHY_PLANE_PARALLAX_HPP
 #define OPENCV_MULTIHOMOGRAPHY_PLANE_PARALLAX_HPP
 
-#include "plane_labelling.hpp"
+#include "discovery/plane_labelling.hpp"
 
 namespace cv { namespace multihomography { namespace detail {
 

@@ -5,7 +5,7 @@
 #ifndef OPENCV_MULTIHOMOGRAPHY_DEGENERACY_HPP
 #define OPENCV_MULTIHOMOGRAPHY_DEGENERACY_HPP
 
-#include "dlt.hpp"
+#include "subspace/dlt.hpp"
 
 namespace cv { namespace multihomography { namespace detail {
 

@@ -3,9 +3,9 @@
 // of this distribution and at http://opencv.org/license.html.
 
 #include "precomp.hpp"
-#include "plane_proposals.hpp"
-#include "dlt.hpp"
-#include "normalization.hpp"
+#include "discovery/plane_proposals.hpp"
+#include "subspace/dlt.hpp"
+#include "subspace/normalization.hpp"
 
 #include <algorithm>
 #include <cmath>

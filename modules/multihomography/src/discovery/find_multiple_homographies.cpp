@@ -8,9 +8,9 @@
 
 #include "precomp.hpp"
 #include "input_validation.hpp"
-#include "plane_labelling.hpp"
-#include "plane_parallax.hpp"
-#include "plane_proposals.hpp"
+#include "discovery/plane_labelling.hpp"
+#include "discovery/plane_parallax.hpp"
+#include "discovery/plane_proposals.hpp"
 
 #include <opencv2/core/eigen.hpp>
 

@@ -5,8 +5,8 @@
 #ifndef OPENCV_MULTIHOMOGRAPHY_BUNDLE_ADJUSTMENT_HPP
 #define OPENCV_MULTIHOMOGRAPHY_BUNDLE_ADJUSTMENT_HPP
 
-#include "normalization.hpp"
-#include "plane_data.hpp"
+#include "subspace/normalization.hpp"
+#include "types.hpp"
 
 #include <opencv2/core.hpp>
 #include <Eigen/Core>

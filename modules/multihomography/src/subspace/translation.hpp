@@ -5,7 +5,7 @@
 #ifndef OPENCV_MULTIHOMOGRAPHY_TRANSLATION_HPP
 #define OPENCV_MULTIHOMOGRAPHY_TRANSLATION_HPP
 
-#include "plane_data.hpp"
+#include "types.hpp"
 #include <Eigen/Core>
 #include <utility>
 

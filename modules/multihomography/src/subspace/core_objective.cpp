@@ -3,7 +3,7 @@
 // of this distribution and at http://opencv.org/license.html.
 
 #include "precomp.hpp"
-#include "core_objective.hpp"
+#include "subspace/core_objective.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>

@@ -3,7 +3,7 @@
 // of this distribution and at http://opencv.org/license.html.
 
 #include "precomp.hpp"
-#include "normalization.hpp"
+#include "subspace/normalization.hpp"
 
 namespace cv { namespace multihomography { namespace detail {
 

@@ -5,8 +5,8 @@
 #ifndef OPENCV_MULTIHOMOGRAPHY_SUBSPACE_DLT_HPP
 #define OPENCV_MULTIHOMOGRAPHY_SUBSPACE_DLT_HPP
 
-#include "core_objective.hpp"
-#include "dlt.hpp"
+#include "subspace/core_objective.hpp"
+#include "subspace/dlt.hpp"
 
 namespace cv { namespace multihomography { namespace detail {
 

@@ -3,7 +3,7 @@
 // of this distribution and at http://opencv.org/license.html.
 
 #include "precomp.hpp"
-#include "weighted_low_rank.hpp"
+#include "subspace/weighted_low_rank.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/QR>

@@ -5,7 +5,7 @@
 #ifndef OPENCV_MULTIHOMOGRAPHY_PLANE_PROPOSALS_HPP
 #define OPENCV_MULTIHOMOGRAPHY_PLANE_PROPOSALS_HPP
 
-#include "plane_data.hpp"
+#include "types.hpp"
 #include <Eigen/Core>
 #include <cstdint>
 

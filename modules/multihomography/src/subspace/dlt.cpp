@@ -3,8 +3,8 @@
 // of this distribution and at http://opencv.org/license.html.
 
 #include "precomp.hpp"
-#include "dlt.hpp"
-#include "cost_sampson.hpp"
+#include "subspace/dlt.hpp"
+#include "subspace/cost_sampson.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>

@@ -3,9 +3,9 @@
 // of this distribution and at http://opencv.org/license.html.
 
 #include "precomp.hpp"
-#include "bundle_adjustment.hpp"
-#include "cost_gold_standard.hpp"
-#include "cost_transfer.hpp"
+#include "refinement/bundle_adjustment.hpp"
+#include "refinement/cost_gold_standard.hpp"
+#include "refinement/cost_transfer.hpp"
 
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>

@@ -3,8 +3,8 @@
 // of this distribution and at http://opencv.org/license.html.
 
 #include "precomp.hpp"
-#include "translation.hpp"
-#include "weighted_low_rank.hpp"
+#include "subspace/translation.hpp"
+#include "subspace/weighted_low_rank.hpp"
 
 #include <Eigen/SVD>
 #include <algorithm>

@@ -3,8 +3,8 @@
 // of this distribution and at http://opencv.org/license.html.
 
 #include "precomp.hpp"
-#include "plane_labelling.hpp"
-#include "plane_proposals.hpp"
+#include "discovery/plane_labelling.hpp"
+#include "discovery/plane_proposals.hpp"
 
 #include <algorithm>
 #include <cmath>

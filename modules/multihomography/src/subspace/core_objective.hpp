@@ -5,7 +5,7 @@
 #ifndef OPENCV_MULTIHOMOGRAPHY_CORE_OBJECTIVE_HPP
 #define OPENCV_MULTIHOMOGRAPHY_CORE_OBJECTIVE_HPP
 
-#include "plane_data.hpp"
+#include "types.hpp"
 #include <Eigen/Core>
 
 namespace cv { namespace multihomography { namespace detail {

@@ -3,7 +3,7 @@
 // of this distribution and at http://opencv.org/license.html.
 
 #include "precomp.hpp"
-#include "subspace_dlt.hpp"
+#include "subspace/subspace_dlt.hpp"
 
 #include <Eigen/QR>
 

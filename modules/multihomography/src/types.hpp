@@ -2,8 +2,8 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
-#ifndef OPENCV_MULTIHOMOGRAPHY_PLANE_DATA_HPP
-#define OPENCV_MULTIHOMOGRAPHY_PLANE_DATA_HPP
+#ifndef OPENCV_MULTIHOMOGRAPHY_TYPES_HPP
+#define OPENCV_MULTIHOMOGRAPHY_TYPES_HPP
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
