@@ -1,6 +1,7 @@
 // This file is part of OpenCV project.
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
+
 // The entry point of opencv_perf_multihomography.
 
 #include "perf_precomp.hpp"

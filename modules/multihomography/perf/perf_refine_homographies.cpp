@@ -1,6 +1,7 @@
 // This file is part of OpenCV project.
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
+
 // Performance of cv::refineHomographies (every method at 3 x 20, 10 x 100 and 100 x 20 points)
 // and of cv::findMultipleHomographies on a bundled AdelaideRMF scene. Figures only: the ratios
 // to findHomography that the targets are stated in are printed by samples/cpp/perf_refine.

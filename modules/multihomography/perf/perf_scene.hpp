@@ -1,6 +1,7 @@
 // This file is part of OpenCV project.
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
+
 // The benchmark scenes: n random planes over two views, shared by the perf tests
 // (perf_refine_homographies.cpp) and the samples/cpp/perf_refine benchmark.
 

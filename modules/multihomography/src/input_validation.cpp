@@ -2,6 +2,9 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// Reading and validating the input of the public functions (CV_Check* and cv::Exception
+// naming the argument).
+
 #include "precomp.hpp"
 #include "input_validation.hpp"
 

@@ -2,6 +2,8 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// Reading and validating the input of the public functions.
+
 #ifndef OPENCV_MULTIHOMOGRAPHY_INPUT_VALIDATION_HPP
 #define OPENCV_MULTIHOMOGRAPHY_INPUT_VALIDATION_HPP
 

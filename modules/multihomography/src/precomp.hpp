@@ -2,6 +2,8 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// What every source file of the module includes.
+
 #ifndef OPENCV_MULTIHOMOGRAPHY_PRECOMP_HPP
 #define OPENCV_MULTIHOMOGRAPHY_PRECOMP_HPP
 

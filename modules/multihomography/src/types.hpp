@@ -2,6 +2,9 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// The shared small types: a plane's points, vectorization, the symmetric transfer error and
+// findHomography's scaling.
+
 #ifndef OPENCV_MULTIHOMOGRAPHY_TYPES_HPP
 #define OPENCV_MULTIHOMOGRAPHY_TYPES_HPP
 
@@ -50,6 +53,16 @@ inline double symmetricTransfer2(const Eigen::Matrix3d& H, const Eigen::Matrix3d
 {
     return ((H * x.homogeneous()).hnormalized() - xp).squaredNorm() +
            ((Hinv * xp.homogeneous()).hnormalized() - x).squaredNorm();
+}
+
+//! `sum` plus the symmetric transfer errors of all of a plane's correspondences, added in their
+//! order (so that sums over several planes can be accumulated in one variable).
+inline double addSymmetricTransfer(const Eigen::Matrix3d& H, const Eigen::Matrix3d& Hinv,
+                                   const PlanePoints& plane, double sum = 0)
+{
+    for (int j = 0; j < plane.size(); j++)
+        sum += symmetricTransfer2(H, Hinv, plane.src.col(j), plane.dst.col(j));
+    return sum;
 }
 
 //! The scale findHomography leaves a homography at, for h of unit norm: h33 unless it is tiny

@@ -2,6 +2,9 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// Accuracy against the paper's Sect. 5.1.1 protocol: SUBSPACE, BUNDLE and ML against the DLT
+// and bundle adjustment from the truth.
+
 #include "test_precomp.hpp"
 #include "test_common.hpp"
 
@@ -11,7 +14,7 @@
 
 #include <opencv2/multihomography.hpp>
 
-#include "refinement/bundle_adjustment.hpp"
+#include "pixel_bundle_adjustment.hpp"
 
 #include <algorithm>
 #include <tuple>
@@ -137,10 +140,10 @@ std::vector<Mat> bundleFromTruth(const multihomography::SyntheticScene& sc)
     std::vector<Vec3d> v;
     for (const Mat& vk : sc.v)
         v.push_back(Vec3d(vk));
-    const multihomography::detail::BundleAdjustmentResult r =
-        multihomography::detail::bundleAdjustHomographies(
+    const mhtest::BundleAdjustmentResult r =
+        mhtest::bundleAdjustHomographies(
             src, dst, Matx33d(sc.A), Vec3d(sc.t), v,
-            multihomography::detail::dltSigmas(src, dst, dlt));
+            mhtest::dltSigmas(src, dst, dlt));
     return std::vector<Mat>(r.homographies.begin(), r.homographies.end());
 }
 

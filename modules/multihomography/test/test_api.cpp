@@ -2,6 +2,8 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// The public API: its conventions, overloads, report fields and noise-free exact recovery.
+
 #include "test_precomp.hpp"
 
 // The contract of cv::refineHomographies: input forms, outputs and report, overloads,

@@ -2,6 +2,8 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// Bad input: every argument checked, a cv::Exception naming it.
+
 #include "test_precomp.hpp"
 
 // Every invalid argument of cv::refineHomographies raises cv::Exception whose message names the

@@ -2,9 +2,11 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// Bundle adjustment (17)/(18): against finite differences, its minimum, gauge and noise levels.
+
 #include "test_precomp.hpp"
 
-#include "refinement/bundle_adjustment.hpp"
+#include "pixel_bundle_adjustment.hpp"
 #include "opencv2/multihomography/synthetic.hpp"
 
 #include "opencv2/multihomography/opencv_compat.hpp"
@@ -21,9 +23,9 @@ namespace {
 
 using namespace cv;
 using namespace cv::multihomography;
-using cv::multihomography::detail::BundleAdjustmentResult;
-using cv::multihomography::detail::bundleAdjustHomographies;
-using cv::multihomography::detail::dltSigmas;
+using mhtest::BundleAdjustmentResult;
+using mhtest::bundleAdjustHomographies;
+using mhtest::dltSigmas;
 
 typedef std::vector<std::vector<Point2d> > PointSets;
 
@@ -287,7 +289,7 @@ TEST(MultiHomography_BundleAdjustment, cost_matches_independent_evaluation)
             EXPECT_LE(r.finalCost, r.initialCost);
             // The module's own evaluation agrees too.
             EXPECT_NEAR(fin,
-                        multihomography::detail::symmetricTransferCost(src, dst, r.homographies,
+                        mhtest::symmetricTransferCost(src, dst, r.homographies,
                                                                        sigmas),
                         1e-9 * fin);
         }
@@ -434,42 +436,6 @@ TEST(MultiHomography_BundleAdjustment, dlt_sigmas)
     EXPECT_NEAR(2.0, median[0], 0.3);
     EXPECT_NEAR(2.0, median[1], 0.3);
     EXPECT_NEAR(6.0, median[2], 0.9);
-}
-
-TEST(MultiHomography_BundleAdjustment, bad_input)
-{
-    const SyntheticScene s = generateSyntheticScene(sceneParams(1.0, 1.0), 1);
-    const PointSets src = toPointSets(s.srcPoints), dst = toPointSets(s.dstPoints);
-    const Truth g = truthOf(s);
-    EXPECT_NO_THROW(bundleAdjustHomographies(src, dst, g.A, g.t, g.v, {}));
-    EXPECT_THROW(bundleAdjustHomographies({}, {}, g.A, g.t, {}, {}), cv::Exception);
-    EXPECT_THROW(bundleAdjustHomographies(src, {dst[0], dst[1]}, g.A, g.t, g.v, {}),
-                 cv::Exception);
-    EXPECT_THROW(bundleAdjustHomographies(src, dst, g.A, g.t, {g.v[0]}, {}), cv::Exception);
-    EXPECT_THROW(bundleAdjustHomographies(src, dst, g.A, g.t, g.v, {1.0, 1.0}), cv::Exception);
-    EXPECT_THROW(bundleAdjustHomographies(src, dst, g.A, g.t, g.v, {1.0, -1.0, 1.0}),
-                 cv::Exception);
-    EXPECT_THROW(bundleAdjustHomographies(src, dst, g.A, Vec3d(0, 0, 0), g.v, {}),
-                 cv::Exception);
-    PointSets bad = src;
-    bad[1][3].x = std::numeric_limits<double>::quiet_NaN();
-    EXPECT_THROW(bundleAdjustHomographies(bad, dst, g.A, g.t, g.v, {}), cv::Exception);
-    bad = src;
-    bad[2].pop_back();
-    EXPECT_THROW(bundleAdjustHomographies(bad, dst, g.A, g.t, g.v, {}), cv::Exception);
-    Matx33d nanA = g.A;
-    nanA(1, 1) = std::numeric_limits<double>::infinity();
-    EXPECT_THROW(bundleAdjustHomographies(src, dst, nanA, g.t, g.v, {}), cv::Exception);
-
-    // dltSigmas needs more than 4 points per plane and invertible homographies.
-    const std::vector<Matx33d> H = g.H;
-    EXPECT_NO_THROW(dltSigmas(src, dst, H));
-    PointSets four = src, fourDst = dst;
-    four[0].resize(4);
-    fourDst[0].resize(4);
-    EXPECT_THROW(dltSigmas(four, fourDst, H), cv::Exception);
-    EXPECT_THROW(dltSigmas(src, dst, {H[0], H[1]}), cv::Exception);
-    EXPECT_THROW(dltSigmas(src, dst, {H[0], Matx33d::zeros(), H[2]}), cv::Exception);
 }
 
 } // namespace

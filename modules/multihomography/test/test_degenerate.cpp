@@ -2,6 +2,9 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// Degenerate scenes: collinear, coincident, edge-on, through a camera centre, huge and minimal
+// planes.
+
 #include "test_precomp.hpp"
 
 // Degenerate geometry (issue 6), every method: what cv::refineHomographies returns, as

@@ -2,6 +2,8 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// cv::findMultipleHomographies on synthetic scenes and the bundled AdelaideRMF regression.
+
 #include "test_precomp.hpp"
 
 // cv::findMultipleHomographies and cv::labelMisclassification (issue 7): synthetic scenes with

@@ -2,6 +2,8 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// The model test of BUNDLE and ML: its level on valid scenes, its power on invalid ones.
+
 #include "test_precomp.hpp"
 
 // The model test of cv::refineHomographies (RefineHomographiesReport::modelTest, BUNDLE and ML):

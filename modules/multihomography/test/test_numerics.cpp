@@ -2,6 +2,8 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// The numerical pieces against independent references: Jacobians, covariances, solvers of (8).
+
 #include "test_precomp.hpp"
 
 // The building blocks of the estimator against independent references: finite differences,

@@ -1,6 +1,7 @@
 // This file is part of OpenCV project.
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
+
 // Included first by every test: OpenCV's test framework (opencv_ts) inside an OpenCV build, plain
 // GoogleTest with the same opencv_test namespace in the standalone build (Debian has no ts).
 

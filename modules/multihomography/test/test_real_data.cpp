@@ -2,6 +2,8 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// Real data (bundled AdelaideRMF and Merton College I copies): the refinement against the DLT.
+
 #include "test_precomp.hpp"
 
 // cv::refineHomographies on the bundled real data (samples/data, see its README.md): Merton

@@ -2,6 +2,8 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// BUNDLE and ML: starts, convergence, gauge, calibration.
+
 #include "test_precomp.hpp"
 
 // The BUNDLE and ML methods of refineHomographies: exact recovery, calibrated motion, gauge

@@ -2,6 +2,8 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// t from M: the bounded number of pairs, and SUBSPACE near BA-GT-0 with many planes.
+
 #include "test_precomp.hpp"
 
 // Issue 6: M of Appendix A has 3 C(n, 2) rows and its covariance C_M is 18 C(n, 2) square, so

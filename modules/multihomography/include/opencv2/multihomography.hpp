@@ -2,6 +2,9 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// The public API: cv::refineHomographies, cv::findMultipleHomographies, their parameters,
+// reports and constants, with the math of Chen & Suter 2009 in the doxygen.
+
 #ifndef OPENCV_MULTIHOMOGRAPHY_HPP
 #define OPENCV_MULTIHOMOGRAPHY_HPP
 
@@ -326,7 +329,7 @@ The SUBSPACE method (the default) follows Sect. 4.2 of @cite ChenSuter2009:
 1. joint normalization \f$T, T'\f$ of all planes' points (13);
 2. normalized DLT of every plane (11)-(12) (each plane normalized on its own, where the DLT is
    well conditioned, then expressed in the joint frame), its first-order covariance and noise
-   level @cite ChenSuter2008;
+   level @cite ChenSuter2009JMIV;
 3. the translation \f$t\f$ from the homographies (Sect. 3.2.1: \f$M\f$ of Appendix A from the
    pairs of at most 5 planes, those with the smallest covariance, so that its size stays bounded;
    its null space by the \f$C_M\f$-weighted rank-3 approximation of Appendix E, computed on the

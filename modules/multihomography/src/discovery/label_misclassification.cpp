@@ -2,6 +2,9 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// cv::labelMisclassification: the error of a labelling against the truth, planes matched
+// by the Hungarian algorithm.
+
 #include "precomp.hpp"
 
 #include <algorithm>

@@ -2,6 +2,9 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// Labelling matches by planes: energy minimization (data, spatial smoothness, label cost) by
+// alternating assignment and re-estimation.
+
 #include "precomp.hpp"
 #include "discovery/plane_labelling.hpp"
 #include "discovery/plane_proposals.hpp"

@@ -2,6 +2,8 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// Labelling matches by planes: the energy of findMultipleHomographies and its minimization.
+
 #ifndef OPENCV_MULTIHOMOGRAPHY_PLANE_LABELLING_HPP
 #define OPENCV_MULTIHOMOGRAPHY_PLANE_LABELLING_HPP
 

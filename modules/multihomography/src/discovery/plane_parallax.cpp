@@ -2,6 +2,9 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// Plane plus parallax (Hartley & Zisserman, Sect. 13.3): outliers of the labelling put back on
+// a plane by the shared epipolar geometry.
+
 #include "precomp.hpp"
 #include "discovery/plane_parallax.hpp"
 #include "discovery/plane_proposals.hpp"

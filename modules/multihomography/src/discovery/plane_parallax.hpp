@@ -2,6 +2,8 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// Plane plus parallax: re-assigning outliers by the shared epipolar geometry.
+
 #ifndef OPENCV_MULTIHOMOGRAPHY_PLANE_PARALLAX_HPP
 #define OPENCV_MULTIHOMOGRAPHY_PLANE_PARALLAX_HPP
 

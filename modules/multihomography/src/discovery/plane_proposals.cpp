@@ -2,6 +2,8 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// Plane proposals for findMultipleHomographies: homographies of 4 spatially close matches.
+
 #include "precomp.hpp"
 #include "discovery/plane_proposals.hpp"
 #include "subspace/dlt.hpp"

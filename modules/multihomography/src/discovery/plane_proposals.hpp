@@ -2,6 +2,8 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// Plane proposals for findMultipleHomographies: k nearest neighbours and 4-point homographies.
+
 #ifndef OPENCV_MULTIHOMOGRAPHY_PLANE_PROPOSALS_HPP
 #define OPENCV_MULTIHOMOGRAPHY_PLANE_PROPOSALS_HPP
 
@@ -28,8 +30,8 @@ bool minimalSampleValid(const PlanePoints& all, const int idx[4], double minArea
 
 /** `count` proposals from 4-point samples: a random match and 3 of its k nearest neighbours in
 the first view (`neighbours`, as nearestNeighbours returns them), drawn by a xorshift generator
-seeded by `seed`, so the result is deterministic. Invalid samples (minimalSampleValid) are redrawn, at most 10 times per proposal;
-so fewer may be returned. */
+seeded by `seed`, so the result is deterministic. Invalid samples (minimalSampleValid) are
+redrawn, at most 10 times per proposal; so fewer may be returned. */
 std::vector<Eigen::Matrix3d> proposeHomographies(const PlanePoints& all,
                                                  const std::vector<int>& neighbours, int k,
                                                  int count, uint64_t seed);

@@ -2,6 +2,9 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// refineMotion: bundle adjustment over one motion (Chen & Suter 2009, (17)/(18)) or the Gold
+// Standard, with Ceres; the calibrated motion and its front-facing choice.
+
 #include "precomp.hpp"
 #include "refinement/bundle_adjustment.hpp"
 #include "refinement/cost_gold_standard.hpp"
@@ -202,92 +205,6 @@ MotionModel calibratedGauge(const MotionModel& m)
     for (Eigen::Vector3d& v : g.v)
         v *= b;
     return g;
-}
-
-Matx33d scaleHomography(const Matx33d& H)
-{
-    const double f = norm(H);
-    const double d = std::abs(H(2, 2)) > 1e-12 * f ? H(2, 2) : f;
-    if (!(d != 0))
-        return H;
-    Matx33d G;
-    for (int i = 0; i < 9; i++)
-        G.val[i] = H.val[i] / d; // h33 / h33 is exactly 1
-    return G;
-}
-
-bool isFinitePoint(const Point2d& p)
-{
-    return std::isfinite(p.x) && std::isfinite(p.y);
-}
-
-void checkCorrespondences(const std::vector<std::vector<Point2d> >& src,
-                          const std::vector<std::vector<Point2d> >& dst, size_t minPoints,
-                          const char* func)
-{
-    if (src.empty())
-        CV_Error(Error::StsBadArg, cv::format("%s: no planes", func));
-    if (src.size() != dst.size())
-        CV_Error(Error::StsBadSize, cv::format("%s: src has %d planes, dst %d", func,
-                                               (int)src.size(), (int)dst.size()));
-    for (size_t k = 0; k < src.size(); k++)
-    {
-        if (src[k].size() != dst[k].size())
-            CV_Error(Error::StsBadSize, cv::format("%s: plane %d has %d src and %d dst points",
-                                                   func, (int)k, (int)src[k].size(),
-                                                   (int)dst[k].size()));
-        if (src[k].size() < minPoints)
-            CV_Error(Error::StsBadSize, cv::format("%s: plane %d has %d points, needs at least %d",
-                                                   func, (int)k, (int)src[k].size(),
-                                                   (int)minPoints));
-        for (size_t j = 0; j < src[k].size(); j++)
-            if (!isFinitePoint(src[k][j]) || !isFinitePoint(dst[k][j]))
-                CV_Error(Error::StsBadArg, cv::format("%s: plane %d, point %d is not finite",
-                                                      func, (int)k, (int)j));
-    }
-}
-
-void checkSigmas(const std::vector<double>& sigmas, size_t n, const char* func)
-{
-    if (sigmas.empty())
-        return;
-    if (sigmas.size() != n)
-        CV_Error(Error::StsBadSize, cv::format("%s: %d sigmas for %d planes", func,
-                                               (int)sigmas.size(), (int)n));
-    for (size_t k = 0; k < n; k++)
-        if (!(sigmas[k] > 0) || !std::isfinite(sigmas[k]))
-            CV_Error(Error::StsBadArg, cv::format("%s: sigmas[%d] = %g must be finite and > 0",
-                                                  func, (int)k, sigmas[k]));
-}
-
-//! Sum over the points of one plane of d(x', H x)^2 + d(x, H^-1 x')^2 (pixels^2).
-double planeTransferSum(const std::vector<Point2d>& src, const std::vector<Point2d>& dst,
-                        const Matx33d& H, const Matx33d& Hinv)
-{
-    double sum = 0;
-    for (size_t j = 0; j < src.size(); j++)
-    {
-        const Vec3d a = H * Vec3d(src[j].x, src[j].y, 1);
-        const Vec3d b = Hinv * Vec3d(dst[j].x, dst[j].y, 1);
-        const double dx1 = dst[j].x - a[0] / a[2], dy1 = dst[j].y - a[1] / a[2];
-        const double dx2 = src[j].x - b[0] / b[2], dy2 = src[j].y - b[1] / b[2];
-        sum += dx1 * dx1 + dy1 * dy1 + dx2 * dx2 + dy2 * dy2;
-    }
-    return sum;
-}
-
-Matx33d checkedInverse(const Matx33d& H, size_t k, const char* func)
-{
-    if (!checkRange(H))
-        CV_Error(Error::StsBadArg, cv::format("%s: homography %d is not finite", func, (int)k));
-    // Singular when its inverse would keep fewer than about 4 significant digits: the smallest
-    // singular value below 1e-12 of the largest (a test on the determinant would also reject
-    // invertible but strongly anisotropic homographies, e.g. a poor DLT of a noisy plane).
-    Vec3d w;
-    SVD::compute(H, w, SVD::NO_UV);
-    if (!(w[0] > 0) || w[2] < 1e-12 * w[0])
-        CV_Error(Error::StsBadArg, cv::format("%s: homography %d is singular", func, (int)k));
-    return H.inv();
 }
 
 } // namespace
@@ -561,112 +478,6 @@ MotionModel frontFacingMotion(const std::vector<PlanePoints>& pixelPlanes,
         }
     }
     return best;
-}
-
-double symmetricTransferCost(const std::vector<std::vector<Point2d> >& src,
-                             const std::vector<std::vector<Point2d> >& dst,
-                             const std::vector<Matx33d>& homographies,
-                             const std::vector<double>& sigmas)
-{
-    const char* func = "symmetricTransferCost";
-    checkCorrespondences(src, dst, 0, func);
-    if (homographies.size() != src.size())
-        CV_Error(Error::StsBadSize, cv::format("%s: %d homographies for %d planes", func,
-                                               (int)homographies.size(), (int)src.size()));
-    checkSigmas(sigmas, src.size(), func);
-    double cost = 0;
-    for (size_t k = 0; k < src.size(); k++)
-    {
-        const Matx33d Hinv = checkedInverse(homographies[k], k, func);
-        const double w = sigmas.empty() ? 1.0 : 1.0 / (sigmas[k] * sigmas[k]);
-        cost += w * planeTransferSum(src[k], dst[k], homographies[k], Hinv);
-    }
-    return cost;
-}
-
-std::vector<double> dltSigmas(const std::vector<std::vector<Point2d> >& src,
-                              const std::vector<std::vector<Point2d> >& dst,
-                              const std::vector<Matx33d>& homographies)
-{
-    const char* func = "dltSigmas";
-    checkCorrespondences(src, dst, 5, func);
-    if (homographies.size() != src.size())
-        CV_Error(Error::StsBadSize, cv::format("%s: %d homographies for %d planes", func,
-                                               (int)homographies.size(), (int)src.size()));
-    std::vector<double> sigmas(src.size());
-    for (size_t k = 0; k < src.size(); k++)
-    {
-        const Matx33d Hinv = checkedInverse(homographies[k], k, func);
-        const double sum = planeTransferSum(src[k], dst[k], homographies[k], Hinv);
-        sigmas[k] = std::sqrt(sum / (2.0 * ((double)src[k].size() - 4)));
-    }
-    return sigmas;
-}
-
-BundleAdjustmentResult bundleAdjustHomographies(const std::vector<std::vector<Point2d> >& src,
-                                                const std::vector<std::vector<Point2d> >& dst,
-                                                const Matx33d& A, const Vec3d& t,
-                                                const std::vector<Vec3d>& v,
-                                                const std::vector<double>& sigmas)
-{
-    const char* func = "bundleAdjustHomographies";
-    checkCorrespondences(src, dst, 1, func);
-    const size_t n = src.size();
-    if (v.size() != n)
-        CV_Error(Error::StsBadSize, cv::format("%s: %d vectors v for %d planes", func,
-                                               (int)v.size(), (int)n));
-    checkSigmas(sigmas, n, func);
-    if (!checkRange(A) || !checkRange(t))
-        CV_Error(Error::StsBadArg, cv::format("%s: A or t is not finite", func));
-    for (size_t k = 0; k < n; k++)
-        if (!checkRange(v[k]))
-            CV_Error(Error::StsBadArg, cv::format("%s: v[%d] is not finite", func, (int)k));
-    if (n > 1 && !(norm(t) > 0))
-        CV_Error(Error::StsBadArg, cv::format("%s: t must not be zero", func));
-
-    std::vector<PlanePoints> pixels(n);
-    for (size_t k = 0; k < n; k++)
-    {
-        pixels[k].src.resize(2, (Eigen::Index)src[k].size());
-        pixels[k].dst.resize(2, (Eigen::Index)src[k].size());
-        for (size_t j = 0; j < src[k].size(); j++)
-        {
-            pixels[k].src.col(j) = Eigen::Vector2d(src[k][j].x, src[k][j].y);
-            pixels[k].dst.col(j) = Eigen::Vector2d(dst[k][j].x, dst[k][j].y);
-        }
-    }
-    Frame f;
-    if (!jointNormalization(pixels, f.T, f.Tp))
-        CV_Error(Error::StsBadArg, cv::format("%s: all points of a view coincide", func));
-    // In the frame H~ = T' H T^-1, i.e. A~ = T' A T^-1, t~ = T' t, v~ = T^-T v.
-    const Eigen::Matrix3d Tinv = f.T.inverse(), Tpinv = f.Tp.inverse();
-    Eigen::Matrix3d Ae;
-    for (int i = 0; i < 9; i++)
-        Ae(i / 3, i % 3) = A.val[i];
-    MotionModel start;
-    start.A = f.Tp * Ae * Tinv;
-    start.t = f.Tp * Eigen::Vector3d(t[0], t[1], t[2]);
-    for (size_t k = 0; k < n; k++)
-        start.v.push_back(Tinv.transpose() * Eigen::Vector3d(v[k][0], v[k][1], v[k][2]));
-
-    RefinementOptions options;
-    options.sigmas = sigmas;
-    const RefinementResult r = refineMotion(normalizePlanes(pixels, f.T, f.Tp), f, start,
-                                            options);
-    BundleAdjustmentResult result;
-    result.initialCost = r.initialCost;
-    result.finalCost = r.finalCost;
-    result.iterations = r.iterations;
-    result.converged = r.converged;
-    for (size_t k = 0; k < n; k++)
-    {
-        const Eigen::Matrix3d H = Tpinv * r.model.homography((int)k) * f.T;
-        Matx33d Hc;
-        for (int i = 0; i < 9; i++)
-            Hc.val[i] = H(i / 3, i % 3);
-        result.homographies.push_back(scaleHomography(Hc));
-    }
-    return result;
 }
 
 }}} // namespace cv::multihomography::detail

@@ -2,6 +2,8 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// Bundle adjustment over one motion (Chen & Suter 2009, (17)/(18)) and the Gold Standard.
+
 #ifndef OPENCV_MULTIHOMOGRAPHY_BUNDLE_ADJUSTMENT_HPP
 #define OPENCV_MULTIHOMOGRAPHY_BUNDLE_ADJUSTMENT_HPP
 
@@ -101,47 +103,6 @@ i has depth z = 1 / (v_i^T K^-1 x) in the first camera and z (R K^-1 x)_3 + t_3 
 `pixelPlanes` are the planes of m.v, in pixels; K1 the first camera matrix. */
 MotionModel frontFacingMotion(const std::vector<PlanePoints>& pixelPlanes,
                               const Eigen::Matrix3d& K1, const MotionModel& m);
-
-//! Result of bundleAdjustHomographies, in pixels. Costs as RefinementResult.
-struct BundleAdjustmentResult
-{
-    //! One homography per plane, pixel coordinates, x' ~ H x, scaled so that h33 = 1 (unit
-    //! Frobenius norm instead when |h33| is tiny).
-    std::vector<Matx33d> homographies;
-    double initialCost;
-    double finalCost;
-    int iterations;
-    bool converged;
-};
-
-/** Pixel-level entry to refineMotion with the symmetric transfer cost: (17) when `sigmas` is
-empty, else (18); (A, t, v) given in pixel coordinates, the points normalized jointly inside.
-src[k] and dst[k] are the correspondences of plane k (at least one per plane, all finite);
-v.size() and, when not empty, sigmas.size() must equal the number of planes, sigmas finite and
-> 0. Invalid input raises cv::Exception. */
-BundleAdjustmentResult bundleAdjustHomographies(const std::vector<std::vector<Point2d> >& src,
-                                                const std::vector<std::vector<Point2d> >& dst,
-                                                const Matx33d& A, const Vec3d& t,
-                                                const std::vector<Vec3d>& v,
-                                                const std::vector<double>& sigmas);
-
-/** Per-plane noise level sigma_k as defined under (18):
-
-  sigma_k = sqrt( sum_j (d(x'_j, H_k x_j)^2 + d(x_j, H_k^-1 x'_j)^2) / (2 (p_k - 4)) )
-
-for the given homographies (callers pass the per-plane normalized-DLT homographies).
-Each plane needs p_k > 4 points; H_k must be invertible. */
-std::vector<double> dltSigmas(const std::vector<std::vector<Point2d> >& src,
-                              const std::vector<std::vector<Point2d> >& dst,
-                              const std::vector<Matx33d>& homographies);
-
-//! The sum over the planes of the symmetric transfer errors
-//! sum_j d(x'_j, H_k x_j)^2 + d(x_j, H_k^-1 x'_j)^2, each plane divided by sigmas[k]^2 (by 1
-//! when sigmas is empty): objective (17)/(18) evaluated at given homographies, in pixels^2.
-double symmetricTransferCost(const std::vector<std::vector<Point2d> >& src,
-                             const std::vector<std::vector<Point2d> >& dst,
-                             const std::vector<Matx33d>& homographies,
-                             const std::vector<double>& sigmas);
 
 }}} // namespace cv::multihomography::detail
 

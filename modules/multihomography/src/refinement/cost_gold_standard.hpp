@@ -2,6 +2,8 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// The Gold Standard cost of one correspondence: reprojection error with a latent point.
+
 #ifndef OPENCV_MULTIHOMOGRAPHY_COST_GOLD_STANDARD_HPP
 #define OPENCV_MULTIHOMOGRAPHY_COST_GOLD_STANDARD_HPP
 

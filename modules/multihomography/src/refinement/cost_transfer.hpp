@@ -2,6 +2,8 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// The symmetric transfer cost of one correspondence, the term of Chen & Suter 2009, (17)/(18).
+
 #ifndef OPENCV_MULTIHOMOGRAPHY_COST_TRANSFER_HPP
 #define OPENCV_MULTIHOMOGRAPHY_COST_TRANSFER_HPP
 

@@ -2,6 +2,9 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// The Core problem (8) of Chen & Suter 2009 solved by Levenberg-Marquardt on its normal
+// equations, the per-plane unknowns eliminated.
+
 #include "precomp.hpp"
 #include "subspace/core_objective.hpp"
 

@@ -2,6 +2,8 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// Objective (8) of Chen & Suter 2009: its column weights, model and value.
+
 #include "precomp.hpp"
 #include "subspace/core_objective.hpp"
 

@@ -2,6 +2,9 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// Objective (8) of Chen & Suter 2009 (Sect. 4.1): the model u d^T + t v^T, the column
+// weights, and its two solvers.
+
 #ifndef OPENCV_MULTIHOMOGRAPHY_CORE_OBJECTIVE_HPP
 #define OPENCV_MULTIHOMOGRAPHY_CORE_OBJECTIVE_HPP
 

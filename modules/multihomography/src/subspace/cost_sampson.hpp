@@ -2,6 +2,8 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// The Sampson error of one correspondence (Hartley & Zisserman, Sect. 4.2.6).
+
 #ifndef OPENCV_MULTIHOMOGRAPHY_COST_SAMPSON_HPP
 #define OPENCV_MULTIHOMOGRAPHY_COST_SAMPSON_HPP
 

@@ -2,6 +2,8 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// Chi-square quantiles and tail, and the single-homography test of step 3 (doc/method.md).
+
 #include "precomp.hpp"
 #include "subspace/degeneracy.hpp"
 
@@ -52,7 +54,7 @@ bool SingleHomographyTest::keptAgainstSeparate() const
 {
     if (noiseFree)
         return exactFit;
-    return statistic < chiSquareQuantile(8.0 * (planes - 1), 3.09);
+    return statistic < chiSquareQuantile(8.0 * (planes - 1), kTestLevelZ);
 }
 
 bool SingleHomographyTest::keptAgainstSharedMotion(const std::vector<double>& consistencies) const
@@ -62,7 +64,7 @@ bool SingleHomographyTest::keptAgainstSharedMotion(const std::vector<double>& co
     double excess = statistic;
     for (double c : consistencies)
         excess -= c;
-    return excess < chiSquareQuantile(3.0 * planes - 1, 3.09);
+    return excess < chiSquareQuantile(3.0 * planes - 1, kTestLevelZ);
 }
 
 }}} // namespace cv::multihomography::detail

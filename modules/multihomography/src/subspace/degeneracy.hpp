@@ -2,6 +2,8 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// Chi-square quantiles and tail, and the single-homography test of step 3 (doc/method.md).
+
 #ifndef OPENCV_MULTIHOMOGRAPHY_DEGENERACY_HPP
 #define OPENCV_MULTIHOMOGRAPHY_DEGENERACY_HPP
 
@@ -12,6 +14,10 @@ namespace cv { namespace multihomography { namespace detail {
 //! Upper quantile of the chi-square distribution (Wilson-Hilferty approximation), z the
 //! standard normal quantile (3.09 for 0.999).
 double chiSquareQuantile(double dof, double z);
+
+//! The standard normal's 0.999 quantile: the level of both single-homography tests and of
+//! SUBSPACE's per-plane consistency check.
+const double kTestLevelZ = 3.09;
 
 //! Upper tail probability P(X > x) of the chi-square distribution with `dof` degrees of freedom,
 //! by the same Wilson-Hilferty approximation: from 3 dof on, absolute error below 2e-3 and

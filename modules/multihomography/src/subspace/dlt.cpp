@@ -2,6 +2,9 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// The normalized DLT of one plane, its first-order covariance (Chen & Suter 2009, Appendix
+// D) and its Sampson error.
+
 #include "precomp.hpp"
 #include "subspace/dlt.hpp"
 #include "subspace/cost_sampson.hpp"
@@ -59,9 +62,9 @@ NullVector leastRightSingularVector(const Eigen::MatrixXd& B)
     const Eigen::VectorXd& s = svd.singularValues();
     const Eigen::MatrixXd& V = svd.matrixV();
     NullVector out;
-    // JacobiSVD returns min(rows, k) singular values: with two rows per correspondence, 4
-    // points give an 8 x 9 matrix and 8 of them (the ninth, of V's last column, is 0). With
-    // fewer than k - 1 rows the null space is not one-dimensional.
+    // JacobiSVD returns min(rows, k) singular values: 4 points (two rows each) give an 8 x 9
+    // matrix and 8 values, none for the null vector (V's last column, singular value 0). With
+    // fewer than k - 1 rows the null space is not one-dimensional: conditioning 0.
     const Eigen::Index ns = s.size();
     out.x = V.col(k - 1);
     out.normalPinv = Eigen::MatrixXd::Zero(k, k);

@@ -2,6 +2,9 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// The normalized DLT of one plane, its first-order covariance (Chen & Suter 2009, Appendix
+// D) and its Sampson error.
+
 #ifndef OPENCV_MULTIHOMOGRAPHY_DLT_HPP
 #define OPENCV_MULTIHOMOGRAPHY_DLT_HPP
 

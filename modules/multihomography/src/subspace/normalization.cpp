@@ -2,6 +2,9 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// Hartley's normalization (Chen & Suter 2009, (13)), frames and the change of a homography's
+// frame.
+
 #include "precomp.hpp"
 #include "subspace/normalization.hpp"
 

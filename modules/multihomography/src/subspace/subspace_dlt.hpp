@@ -2,6 +2,8 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// The subspace-constrained DLT (Chen & Suter 2009, (15)-(16)) and the subspace basis.
+
 #ifndef OPENCV_MULTIHOMOGRAPHY_SUBSPACE_DLT_HPP
 #define OPENCV_MULTIHOMOGRAPHY_SUBSPACE_DLT_HPP
 

@@ -2,6 +2,9 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// t from >= 3 homographies (Chen & Suter 2009, Sect. 3.2.1: M, its null space, S) and from
+// the epipole.
+
 #include "precomp.hpp"
 #include "subspace/translation.hpp"
 #include "subspace/weighted_low_rank.hpp"

@@ -2,6 +2,9 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// The covariance-weighted null space of M (Chen & Suter 2009, Appendix E), minimized on the
+// Grassmann manifold.
+
 #include "precomp.hpp"
 #include "subspace/weighted_low_rank.hpp"
 

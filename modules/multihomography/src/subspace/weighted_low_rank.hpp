@@ -2,6 +2,8 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// The covariance-weighted null space of M (Chen & Suter 2009, Appendix E).
+
 #ifndef OPENCV_MULTIHOMOGRAPHY_WEIGHTED_LOW_RANK_HPP
 #define OPENCV_MULTIHOMOGRAPHY_WEIGHTED_LOW_RANK_HPP
 

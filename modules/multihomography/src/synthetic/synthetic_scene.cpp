@@ -2,6 +2,8 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// The synthetic scenes of Chen & Suter 2009, Sect. 5.1.1.
+
 #include "precomp.hpp"
 #include "opencv2/multihomography/synthetic.hpp"
 

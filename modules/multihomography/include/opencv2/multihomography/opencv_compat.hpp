@@ -1,6 +1,7 @@
 // This file is part of OpenCV project.
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
+
 // The one place where OpenCV 4 and 5 differ for code that uses this module: the headers of
 // findHomography and of the feature detectors (the CMake side is the module's CMakeLists.txt).
 

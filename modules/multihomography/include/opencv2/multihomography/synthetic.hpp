@@ -2,6 +2,9 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
+// The synthetic scenes of Chen & Suter 2009, Sect. 5.1.1 (public, for tests, benchmarks and
+// samples).
+
 #ifndef OPENCV_MULTIHOMOGRAPHY_SYNTHETIC_HPP
 #define OPENCV_MULTIHOMOGRAPHY_SYNTHETIC_HPP
 

@@ -1,0 +1,119 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// One homography estimate with its covariance in any frame, each plane's own DLT and noise
+// level, and MethodResult: what every method of refineHomographies returns.
+
+#ifndef OPENCV_MULTIHOMOGRAPHY_ESTIMATE_HPP
+#define OPENCV_MULTIHOMOGRAPHY_ESTIMATE_HPP
+
+#include "types.hpp"
+#include "subspace/core_objective.hpp"
+#include "subspace/dlt.hpp"
+#include "subspace/normalization.hpp"
+
+#include <opencv2/multihomography.hpp>
+
+namespace cv { namespace multihomography { namespace detail {
+
+//! A unit-norm homography and its first-order covariance, in some frame.
+struct HomographyEstimate
+{
+    Vector9d h;
+    Matrix9d covariance;
+};
+
+//! One estimate per plane.
+typedef std::vector<HomographyEstimate> Estimates;
+
+//! The same homography in another frame, renormalized to unit norm, covariance carried along.
+HomographyEstimate inFrame(const HomographyEstimate& e, const Frame& from, const Frame& to);
+
+//! One plane's normalized DLT in the plane's own frame, where it is well conditioned (in the
+//! joint frame a small plane occupies a corner and its DLT degrades), with its Sampson error.
+struct PlaneDlt
+{
+    Frame frame;
+    PlanePoints points;  // in `frame`
+    DltResult dlt;
+    double sampson;      // pixels^2, the minimum over homographies (sampsonRefinedHomography)
+    int dof() const { return 2 * points.size() - 8; }
+};
+
+//! The DLT of every plane in its own frame; throws when a plane is not determined.
+std::vector<PlaneDlt> perPlaneDlt(const std::vector<PlanePoints>& pixelPlanes);
+
+//! The plain DLT of a plane with its covariance (Appendix D), in the plane's frame.
+HomographyEstimate dltEstimate(const PlanePoints& points, const DltResult& dlt, const Frame& f,
+                               double sigma);
+
+struct NoiseLevels
+{
+    std::vector<double> sigma;        // reported: sqrt(Sampson / (2p - 8)), pooled when p = 4
+    std::vector<double> weightSigma;  // for the relative weights of (8): never 0
+};
+
+//! The noise levels of report.sigmas: from each plane's minimal Sampson error.
+NoiseLevels sampsonNoiseLevels(const std::vector<PlaneDlt>& planes);
+
+//! The paper's sigma_i under (18): each plane's symmetric transfer error at its own DLT, over
+//! 2 (p_i - 4) degrees of freedom.
+NoiseLevels transferNoiseLevels(const std::vector<PlanePoints>& pixelPlanes,
+                                const std::vector<PlaneDlt>& dlts);
+
+//! How much a homography h (in the plane's own frame) costs the plane: the increase of its
+//! Sampson error from its own minimum, over sigma^2 (RefineHomographiesReport::planeConsistency).
+double planeConsistency(const PlaneDlt& p, const Vector9d& h, double sigma);
+
+//! A plane restricted to the shared motion loses 5 of its 8 degrees of freedom: planeConsistency
+//! is about chi^2_5 when it shares the motion; above this 0.999 quantile, it does not.
+double consistencyThreshold();
+
+//! What the solver of (8) reports (RefineHomographiesReport::objective and the four fields after
+//! it), with the solution and, for the refinements, the solution from each initialization.
+struct CoreOutcome
+{
+    CoreModel model;
+    double objective = 0;
+    int iterations = 0;
+    int initialization = 0;
+    double objectiveFromHomographies = -1, objectiveFromEpipole = -1, objectiveFromInitial = -1;
+    bool converged = true;
+    std::vector<CoreModel> solutions;
+};
+
+//! What a method returns: each plane's homography in pixels with its first-order covariance,
+//! and what the report shows of the method. refineHomographies writes the report from it, once.
+struct MethodResult
+{
+    Estimates estimates;
+    int status = REFINE_HOMOGRAPHIES_OK;
+    std::vector<double> sigmas;
+    std::vector<double> planeConsistency;  // empty for DLT, RANK4 and one homography for all
+    bool hasFrame = false;                 // the joint frame (report.normalization) was used
+    Frame frame;
+    Eigen::MatrixXd subspace;              // 9 x 4 in `frame`, empty when none
+    bool hasTranslation = false;           // t in pixels of view 2, unit norm (report.t)
+    Eigen::Vector3d t = Eigen::Vector3d::Zero();
+    CoreOutcome core;
+    double refinementInitialCost = -1, refinementCost = -1;
+    int refinementIterations = 0;
+    bool hasMotion = false;                // calibrated R and t (report.rotation, .translation)
+    Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+};
+
+//! The DLT method: every plane's own DLT, in pixels.
+MethodResult estimateDltMethod(const std::vector<PlaneDlt>& dlts);
+
+//! The translation in pixels of view 2, t_pixel ~ Tp^-1 t, unit norm, sign fixed by its largest
+//! entry.
+Eigen::Vector3d reportedTranslation(const Eigen::Vector3d& tPixel);
+
+//! The error when 2 planes give no fundamental matrix, so no translation.
+extern const char* const kNoEpipoleForTwoPlanes;
+
+}}} // namespace cv::multihomography::detail
+
+#endif

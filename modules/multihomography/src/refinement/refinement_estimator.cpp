@@ -1,0 +1,257 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// BUNDLE and ML (Chen & Suter 2009, (17)/(18); the Gold Standard): their starts, refineMotion
+// from each, and each plane's homography with its covariance under the refined motion.
+
+#include "precomp.hpp"
+#include "refinement/refinement_estimator.hpp"
+#include "refinement/bundle_adjustment.hpp"
+#include "subspace/subspace_dlt.hpp"
+#include "subspace/subspace_estimator.hpp"
+#include "subspace/translation.hpp"
+
+#include <opencv2/core/eigen.hpp>
+
+namespace cv { namespace multihomography { namespace detail {
+namespace {
+
+// A Core solution as a motion: column i is u d_i + U_t v_i, i.e. H_i ~ A + t (v_i / d_i)^T with
+// A = unvec(u).
+MotionModel motionFromCore(const CoreModel& c)
+{
+    MotionModel m;
+    m.A = unvecRowMajor(c.u);
+    m.t = c.t;
+    const double dMax = c.d.cwiseAbs().maxCoeff();
+    for (size_t i = 0; i < c.v.size(); i++)
+    {
+        if (!(std::abs(c.d[i]) > 1e-12 * dMax))
+            CV_Error_(Error::StsBadArg, ("srcPoints[%d]: the starting homography of this plane "
+                                         "is of the form t v^T (rank one) for the translation "
+                                         "found; no motion can start from it", (int)i));
+        m.v.push_back(c.v[i] / c.d[i]);
+    }
+    return m;
+}
+
+// The calibrated motion (R, |t| = 1, v_i) closest to a general one in the frame of the points:
+// in camera coordinates A_c = post^-1 A pre^-1, t_c = post^-1 t, v_c = pre^-T v; R from
+// rotationFromMotion (one of the twisted pair, which induce the same homographies), then
+// each v_i for that R.
+MotionModel calibratedFromGeneral(const MotionModel& m, const Calibration& c)
+{
+    const Eigen::Matrix3d postInv = c.post.inverse(), preInv = c.pre.inverse();
+    const Eigen::Matrix3d Ac = postInv * m.A * preInv;
+    const Eigen::Vector3d tc = (postInv * m.t).normalized();
+    MotionModel out;
+    out.A = rotationFromMotion(Ac, tc);
+    out.t = tc;
+    for (const Eigen::Vector3d& v : m.v)
+    {
+        const Eigen::Matrix3d G = postInv * (m.A + m.t * v.transpose()) * preInv;
+        out.v.push_back(planeVectorFor(G, out.A, out.t));
+    }
+    return out;
+}
+
+struct CameraMatrices
+{
+    bool given = false;
+    Eigen::Matrix3d K1, K2;
+};
+
+CameraMatrices readCameraMatrices(const RefineHomographiesParams& params)
+{
+    CameraMatrices k;
+    if (params.cameraMatrix1.empty())
+        return k; // validateParams checked that both are given or neither
+    k.given = true;
+    cv2eigen(params.cameraMatrix1, k.K1);
+    cv2eigen(params.cameraMatrix2, k.K2);
+    return k;
+}
+
+// The starts of the refinement, in the joint frame: the solutions of (8) from each
+// initialization (SUBSPACE), or the motion closest to the DLT or caller's homographies with t
+// from them (M for n >= 3, else the epipole). `base` receives what the report shows of the
+// start (the joint frame, the noise levels, and for SUBSPACE its solver's outcome).
+struct Starts
+{
+    JointFrame joint;
+    std::vector<MotionModel> motions;
+    MethodResult base;
+};
+
+Starts refinementStarts(const std::vector<PlanePoints>& pixelPlanes,
+                        const std::vector<PlaneDlt>& dlts,
+                        const std::vector<Eigen::Matrix3d>& initialHomographies,
+                        const RefineHomographiesParams& params)
+{
+    const int n = (int)pixelPlanes.size();
+    Starts s;
+    if (params.refinementStart == REFINE_HOMOGRAPHIES_START_SUBSPACE)
+    {
+        const JointProblem p = jointProblem(pixelPlanes, dlts);
+        s.joint = p;
+        const JointEstimate j = estimateJointly(p, dlts, initialHomographies, params, false);
+        s.base = j.result;
+        if (!j.single)
+        {
+            for (const CoreModel& c : j.result.core.solutions)
+                s.motions.push_back(motionFromCore(c));
+            return s;
+        }
+        // One homography explains all planes (weak parallax): the refinement still estimates
+        // the motion, from that homography for every plane (v_i = 0) and t the epipole (any
+        // direction when F is undetermined).
+        MotionModel m;
+        m.A = unvecRowMajor(j.singleH);
+        if (!epipoleFromFundamental(p.all, m.t))
+            m.t = Eigen::Vector3d(0, 0, 1);
+        m.v.assign(n, Eigen::Vector3d::Zero());
+        s.motions.push_back(m);
+        return s;
+    }
+    s.joint = jointFrame(pixelPlanes);
+    const Frame& f = s.joint.f;
+    // The DLT estimates (in pixels, with their covariances), or the caller's homographies with
+    // the DLT's covariances (which only rank the planes for M), in the joint frame.
+    s.base = estimateDltMethod(dlts);
+    s.base.hasFrame = true;
+    s.base.frame = f;
+    std::vector<Vector9d> h(n);
+    std::vector<Matrix9d> cov(n);
+    for (int i = 0; i < n; i++)
+    {
+        HomographyEstimate e = s.base.estimates[i];
+        if (params.refinementStart == REFINE_HOMOGRAPHIES_START_INITIAL)
+            e.h = vecRowMajor(initialHomographies[i]).normalized();
+        e = inFrame(e, Frame::pixels(), f);
+        h[i] = e.h;
+        cov[i] = e.covariance;
+    }
+    // The caller's homographies: t from their M (exact for the truth). The DLT: t from the
+    // covariance-weighted M and from the epipole, both refined (nearly parallel planes make M
+    // unreliable, and a start from it alone then often ends in a poor minimum).
+    const bool fromDlt = params.refinementStart == REFINE_HOMOGRAPHIES_START_DLT;
+    Eigen::Vector3d t;
+    if (n >= 3)
+        s.motions.push_back(motionFromCore(
+            initialModel(h, translationFromHomographies(h, cov, fromDlt).t)));
+    if ((n < 3 || fromDlt) && epipoleFromFundamental(concatenatePlanes(s.joint.planes), t))
+        s.motions.push_back(motionFromCore(initialModel(h, t)));
+    if (s.motions.empty())
+        CV_Error(Error::StsBadArg, kNoEpipoleForTwoPlanes);
+    return s;
+}
+
+} // namespace
+
+MethodResult estimateByRefinement(const std::vector<PlanePoints>& pixelPlanes,
+                                  const std::vector<PlaneDlt>& dlts,
+                                  const std::vector<Eigen::Matrix3d>& initialHomographies,
+                                  const RefineHomographiesParams& params)
+{
+    const int n = (int)pixelPlanes.size();
+    Starts s = refinementStarts(pixelPlanes, dlts, initialHomographies, params);
+    const Frame& f = s.joint.f;
+    MethodResult out = s.base;
+
+    const NoiseLevels nl = sampsonNoiseLevels(dlts);
+    RefinementOptions options;
+    options.cost = params.method == REFINE_HOMOGRAPHIES_ML ? RefinementCost::GoldStandard
+                                                           : RefinementCost::SymmetricTransfer;
+    if (params.method == REFINE_HOMOGRAPHIES_ML)
+        options.sigmas = nl.weightSigma;
+    if (params.method == REFINE_HOMOGRAPHIES_BUNDLE &&
+        params.bundleObjective == REFINE_HOMOGRAPHIES_TRANSFER_WEIGHTED)
+        options.sigmas = transferNoiseLevels(pixelPlanes, dlts).weightSigma;
+    const TermCriteria& c = params.refinementCriteria;
+    options.maxIterations = (c.type & TermCriteria::COUNT) ? c.maxCount : 500;
+    options.epsilon = (c.type & TermCriteria::EPS) ? c.epsilon : 0.0;
+    const CameraMatrices K = readCameraMatrices(params);
+    Calibration cal;
+    if (K.given)
+    {
+        cal.post = f.Tp * K.K2;
+        cal.pre = K.K1.inverse() * f.T.inverse();
+        options.calibration = &cal;
+        for (MotionModel& m : s.motions)
+            m = calibratedFromGeneral(m, cal);
+    }
+    const Eigen::Matrix3d post = K.given ? cal.post : Eigen::Matrix3d::Identity();
+    const Eigen::Matrix3d pre = K.given ? cal.pre : Eigen::Matrix3d::Identity();
+
+    // BUNDLE from every start, the lowest objective kept. ML continues from there: started
+    // directly from the SUBSPACE solution, the Gold Standard falls into poor local minima of the
+    // noisy plane now and then.
+    RefinementOptions bundle = options;
+    if (params.method == REFINE_HOMOGRAPHIES_ML)
+    {
+        bundle.cost = RefinementCost::SymmetricTransfer;
+        bundle.sigmas = transferNoiseLevels(pixelPlanes, dlts).weightSigma;
+    }
+    RefinementResult r;
+    for (size_t k = 0; k < s.motions.size(); k++)
+    {
+        const RefinementResult rk = refineMotion(s.joint.planes, f, s.motions[k], bundle);
+        if (k == 0 || rk.finalCost < r.finalCost)
+            r = rk;
+    }
+    if (params.method == REFINE_HOMOGRAPHIES_ML)
+    {
+        const int bundleIterations = r.iterations;
+        r = refineMotion(s.joint.planes, f, r.model, options);
+        r.iterations += bundleIterations;
+    }
+    // How much the refined motion costs each plane (reported only: the Sampson minimum of a
+    // strongly perspective plane is approximate, and planes are not excluded on this basis).
+    out.planeConsistency.resize(n);
+    for (int i = 0; i < n; i++)
+    {
+        const Vector9d h = vecRowMajor(post * r.model.homography(i) * pre);
+        out.planeConsistency[i] =
+            planeConsistency(dlts[i], (frameChange(f, dlts[i].frame) * h).normalized(),
+                             nl.weightSigma[i]);
+    }
+    out.refinementInitialCost = r.initialCost;
+    out.refinementCost = r.finalCost;
+    out.refinementIterations = r.iterations;
+    if (!r.converged)
+        out.status |= REFINE_HOMOGRAPHIES_REFINEMENT_NOT_CONVERGED;
+
+    // Each plane's homography with the first-order covariance of its DLT constrained to the
+    // refined motion's subspace [A, t kron I_3] (in the joint frame).
+    CoreModel motion;
+    motion.u = vecRowMajor(post * r.model.A * pre).normalized();
+    motion.t = post * r.model.t;
+    const Matrix94d U = subspaceBasis(motion);
+    out.estimates.resize(n);
+    for (int i = 0; i < n; i++)
+    {
+        const Vector9d h = vecRowMajor(post * r.model.homography(i) * pre).normalized();
+        const PlaneDlt& p = dlts[i];
+        const Eigen::MatrixXd Uown = frameChange(f, p.frame) * U;
+        const NullVector sub = subspaceConstrainedDlt(p.points, Uown);
+        HomographyEstimate e;
+        e.h = h.dot(U * sub.x) < 0 ? Vector9d(-h) : h;
+        e.covariance = U * nullVectorCovariance(p.points, Uown, sub, nl.sigma[i], p.frame.s(),
+                                                p.frame.sp()) * U.transpose();
+        out.estimates[i] = inFrame(e, f, Frame::pixels());
+    }
+    out.subspace = U;
+    out.hasTranslation = true;
+    out.t = reportedTranslation(f.Tp.inverse() * motion.t);
+    if (K.given)
+    {
+        const MotionModel m = frontFacingMotion(pixelPlanes, K.K1, r.model);
+        out.hasMotion = true;
+        out.rotation = m.A;
+        out.translation = m.t;
+    }
+    return out;
+}
+
+}}} // namespace cv::multihomography::detail

@@ -1,0 +1,42 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// BUNDLE and ML: bundle adjustment over one motion (Chen & Suter 2009, (17)/(18)) or the Gold
+// Standard, from SUBSPACE's solutions, the DLTs or the caller's homographies.
+
+#ifndef OPENCV_MULTIHOMOGRAPHY_REFINEMENT_ESTIMATOR_HPP
+#define OPENCV_MULTIHOMOGRAPHY_REFINEMENT_ESTIMATOR_HPP
+
+#include "estimate.hpp"
+
+namespace cv { namespace multihomography { namespace detail {
+
+/** The refinement (params.method BUNDLE or ML) over all planes from every start
+(params.refinementStart), the lowest objective kept; each plane's homography with the covariance
+of its DLT constrained to the refined motion's subspace. `initialHomographies` (pixels) are the
+START_INITIAL start or give SUBSPACE's INIT_INITIAL t; empty when not used. */
+MethodResult estimateByRefinement(const std::vector<PlanePoints>& pixelPlanes,
+                                  const std::vector<PlaneDlt>& dlts,
+                                  const std::vector<Eigen::Matrix3d>& initialHomographies,
+                                  const RefineHomographiesParams& params);
+
+//! The model test (RefineHomographiesReport::modelTest) from the planes' consistencies.
+struct ModelTest
+{
+    double statistic = -1;
+    int dof = 0;
+    double pValue = -1;
+    bool rejected = false;
+};
+
+/** Only for BUNDLE and ML with n >= 2 (otherwise not run: -1, 0, -1): the statistic is a
+likelihood ratio when the joint homographies minimize the Sampson error under the model, which
+they nearly do; SUBSPACE's do not (its statistic runs high on data that satisfy the model), and
+it protects its planes one by one instead (INCONSISTENT_PLANE). */
+ModelTest testModel(const RefineHomographiesParams& params,
+                    const std::vector<double>& planeConsistency);
+
+}}} // namespace cv::multihomography::detail
+
+#endif

@@ -1,0 +1,357 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// SUBSPACE (Chen & Suter 2009, Sect. 4.2) chained from its steps: joint frame, per-plane DLTs,
+// the single-homography test, t from M and from the epipole, the Core problem (8) with the
+// consistency reweighting, and the subspace-constrained DLT (15)-(16).
+
+#include "precomp.hpp"
+#include "subspace/subspace_estimator.hpp"
+#include "input_validation.hpp"
+#include "subspace/degeneracy.hpp"
+#include "subspace/subspace_dlt.hpp"
+#include "subspace/translation.hpp"
+
+#include <Eigen/SVD>
+
+namespace cv { namespace multihomography { namespace detail {
+
+JointFrame jointFrame(const std::vector<PlanePoints>& pixelPlanes)
+{
+    JointFrame j;
+    if (!jointNormalization(pixelPlanes, j.f.T, j.f.Tp))
+        checkPlaneDetermined(0, 0);
+    j.planes = normalizePlanes(pixelPlanes, j.f.T, j.f.Tp);
+    return j;
+}
+
+JointProblem jointProblem(const std::vector<PlanePoints>& pixelPlanes,
+                          const std::vector<PlaneDlt>& dlts)
+{
+    JointProblem p;
+    static_cast<JointFrame&>(p) = jointFrame(pixelPlanes);
+    const int n = (int)pixelPlanes.size();
+    p.nl = sampsonNoiseLevels(dlts);
+    p.h.resize(n);
+    p.cov.resize(n);
+    for (int i = 0; i < n; i++)
+    {
+        const HomographyEstimate e = inFrame(dltEstimate(dlts[i].points, dlts[i].dlt,
+                                                         dlts[i].frame, p.nl.weightSigma[i]),
+                                             dlts[i].frame, p.f);
+        p.h[i] = e.h;
+        p.cov[i] = e.covariance;
+    }
+    p.all = concatenatePlanes(p.planes);
+    return p;
+}
+
+namespace {
+
+// The spread starts of REFINE_HOMOGRAPHIES_INIT_SPREAD: kSpreadStarts directions of t on a
+// Fibonacci lattice of the hemisphere t_z > 0 of the joint frame (t and -t are one start), tried
+// when the best objective (8) of the other starts is above the 0.9 quantile of chi^2_{5n-7}, its
+// distribution at the global minimum.
+const int kSpreadStarts = 3;
+const double kSpreadQuantileZ = 1.2816;
+
+Eigen::Vector3d spreadDirection(int k)
+{
+    const double z = (k + 0.5) / kSpreadStarts, r = std::sqrt(1 - z * z);
+    const double phi = k * CV_PI * (3 - std::sqrt(5.0));  // the golden angle
+    return Eigen::Vector3d(r * std::cos(phi), r * std::sin(phi), z);
+}
+
+// Core problem (8) from every available initialization; the lower objective wins. `epipole` is
+// null when that initialization is not wanted or not available; it does not depend on the
+// weights, so the caller computes it once for all reweighting rounds. Status bits go to `status`.
+CoreOutcome solveCore(const std::vector<Vector9d>& h, const std::vector<Matrix9d>& cov,
+                      const Eigen::Vector3d* epipole, const Eigen::Vector3d* initialT,
+                      const RefineHomographiesParams& params, int& status)
+{
+    const int n = (int)h.size();
+    std::vector<ColumnWeight> w(n);
+    for (int i = 0; i < n; i++)
+        w[i] = params.weighted ? columnWeight(h[i], cov[i]) : identityWeight();
+
+    // Steps 2b-2d, and the second initialization.
+    std::vector<std::pair<int, Eigen::Vector3d> > starts;
+    if ((params.initialization & REFINE_HOMOGRAPHIES_INIT_HOMOGRAPHIES) && n >= 3)
+    {
+        const TranslationEstimate te = translationFromHomographies(h, cov, params.weighted);
+        if (!te.wellConditioned)
+            status |= REFINE_HOMOGRAPHIES_ILL_CONDITIONED_M;
+        starts.push_back(std::make_pair((int)REFINE_HOMOGRAPHIES_INIT_HOMOGRAPHIES, te.t));
+    }
+    if (epipole)
+        starts.push_back(std::make_pair((int)REFINE_HOMOGRAPHIES_INIT_EPIPOLE, *epipole));
+    if (initialT)
+        starts.push_back(std::make_pair((int)REFINE_HOMOGRAPHIES_INIT_INITIAL, *initialT));
+    if (starts.empty())
+        CV_Error(Error::StsBadArg, kNoEpipoleForTwoPlanes);
+
+    const TermCriteria& c = params.criteria;
+    const int maxIt = (c.type & TermCriteria::COUNT) ? c.maxCount : 10000;
+    const double eps = (c.type & TermCriteria::EPS) ? c.epsilon : 0.0;
+    auto solveFrom = [&](const Eigen::Vector3d& t0) {
+        const CoreModel m0 = initialModel(h, t0);
+        return params.solver == REFINE_HOMOGRAPHIES_SOLVER_ALTERNATION
+                   ? solveCoreAlternation(h, w, m0, maxIt, eps)
+                   : solveCoreLM(h, w, m0, maxIt, eps);
+    };
+    CoreOutcome out;
+    CoreSolution best;
+    best.objective = std::numeric_limits<double>::infinity();
+    for (const std::pair<int, Eigen::Vector3d>& start : starts)
+    {
+        const CoreSolution sol = solveFrom(start.second);
+        out.solutions.push_back(sol.model);
+        if (start.first == REFINE_HOMOGRAPHIES_INIT_HOMOGRAPHIES)
+            out.objectiveFromHomographies = sol.objective;
+        else if (start.first == REFINE_HOMOGRAPHIES_INIT_EPIPOLE)
+            out.objectiveFromEpipole = sol.objective;
+        else
+            out.objectiveFromInitial = sol.objective;
+        if (sol.objective < best.objective || !std::isfinite(best.objective))
+        {
+            best = sol;
+            out.initialization = start.first;
+        }
+    }
+    // Both starts can fall in the basin of a poor minimum (nearly lateral motion, where M and
+    // the fundamental matrix give poor directions): an improbably high objective calls for more.
+    if ((params.initialization & REFINE_HOMOGRAPHIES_INIT_SPREAD) &&
+        !(best.objective <= chiSquareQuantile(5.0 * n - 7, kSpreadQuantileZ)))
+        for (int k = 0; k < kSpreadStarts; k++)
+        {
+            const CoreSolution sol = solveFrom(spreadDirection(k));
+            // Only a distinctly lower minimum: the same one, reached again, leaves the winner.
+            if (!(sol.objective < best.objective * (1 - 1e-6)))
+                continue;
+            best = sol;
+            out.initialization = REFINE_HOMOGRAPHIES_INIT_SPREAD;
+            out.solutions.push_back(sol.model);
+        }
+    if (!best.converged)
+        status |= REFINE_HOMOGRAPHIES_MAX_ITERATIONS;
+    out.model = best.model;
+    out.objective = best.objective;
+    out.iterations = best.iterations;
+    out.converged = best.converged;
+    return out;
+}
+
+// Steps 4 to 7: (8) from the DLTs, each plane's constrained homography and its consistency; the
+// covariances of inconsistent planes inflated and (8) solved again.
+struct SubspaceFit
+{
+    CoreOutcome core;
+    Matrix94d U;
+    std::vector<Eigen::MatrixXd> Uown;  // U in each plane's own frame
+    std::vector<NullVector> sub;        // the constrained DLT of each plane, h = Uown x
+    std::vector<Vector9d> hOwn;         // the constrained homographies in the planes' frames
+    std::vector<double> consistency;
+    int status = REFINE_HOMOGRAPHIES_OK;
+};
+
+SubspaceFit fitSubspace(const JointProblem& p, const std::vector<PlaneDlt>& dlts,
+                        const std::vector<Eigen::Matrix3d>& initialHomographies,
+                        const RefineHomographiesParams& params)
+{
+    const int n = (int)p.h.size();
+    std::vector<Matrix9d> cov = p.cov;
+    // The constrained DLT of every plane is solved in the plane's own frame (the basis mapped
+    // there) to give h = U x in the joint frame. The first-order covariance of a small plane far
+    // from the joint centroid can be far too optimistic (its coefficients in the joint frame are
+    // barely determined), and such a plane then drags the subspace. The check: restricted to
+    // the subspace, a plane loses 5 of its 8 degrees of freedom, so its Sampson error should
+    // grow by about sigma_i^2 chi^2_5. A plane above the 0.999 quantile has its covariance
+    // inflated by the excess, and (8) is solved again (at most kRounds times).
+    const int kRounds = 10;
+    const double kExpected = 5.0, kThreshold = consistencyThreshold();
+    SubspaceFit fit;
+    Eigen::Vector3d epipole;
+    bool haveEpipole = false;
+    if (params.initialization & REFINE_HOMOGRAPHIES_INIT_EPIPOLE)
+    {
+        haveEpipole = epipoleFromFundamental(p.all, epipole);
+        if (!haveEpipole)
+            fit.status |= REFINE_HOMOGRAPHIES_NO_EPIPOLE;
+    }
+    // The caller's t (REFINE_HOMOGRAPHIES_INIT_INITIAL): the plain null space of their M in
+    // the joint frame.
+    Eigen::Vector3d initialT;
+    if (!initialHomographies.empty())
+    {
+        std::vector<Vector9d> hInit(n);
+        for (int i = 0; i < n; i++)
+            hInit[i] =
+                vecRowMajor(p.f.Tp * initialHomographies[i] * p.f.T.inverse()).normalized();
+        initialT = translationFromHomographies(hInit, cov, false).t;
+    }
+    fit.Uown.resize(n);
+    fit.sub.resize(n);
+    fit.hOwn.resize(n);
+    fit.consistency.assign(n, 0.0);
+    for (int round = 0;; round++)
+    {
+        fit.core = solveCore(p.h, cov, haveEpipole ? &epipole : nullptr,
+                             initialHomographies.empty() ? nullptr : &initialT, params,
+                             fit.status);
+        fit.U = subspaceBasis(fit.core.model);
+        double worst = 0;
+        for (int i = 0; i < n; i++)
+        {
+            const PlaneDlt& d = dlts[i];
+            fit.Uown[i] = frameChange(p.f, d.frame) * fit.U;
+            fit.sub[i] = subspaceConstrainedDlt(d.points, fit.Uown[i]);
+            fit.hOwn[i] = fit.Uown[i] * fit.sub[i].x;
+            fit.consistency[i] = planeConsistency(d, fit.hOwn[i], p.nl.weightSigma[i]);
+            worst = std::max(worst, fit.consistency[i]);
+        }
+        if (worst < kThreshold || round == kRounds)
+            break;
+        fit.status |= REFINE_HOMOGRAPHIES_PLANES_REWEIGHTED;
+        for (int i = 0; i < n; i++)
+            if (fit.consistency[i] > kThreshold)
+                cov[i] *= fit.consistency[i] / kExpected;
+    }
+    return fit;
+}
+
+// Step 8 and what the report shows of SUBSPACE: each plane's constrained homography with its
+// covariance, or its own DLT when it does not share the motion found.
+MethodResult subspaceResult(const JointProblem& p, const std::vector<PlaneDlt>& dlts,
+                            const SubspaceFit& fit, bool homographies)
+{
+    const int n = (int)p.h.size();
+    MethodResult r;
+    r.status = fit.status;
+    r.sigmas = p.nl.sigma;
+    r.planeConsistency = fit.consistency;
+    r.hasFrame = true;
+    r.frame = p.f;
+    r.subspace = fit.U;
+    r.hasTranslation = true;
+    r.t = reportedTranslation(p.f.Tp.inverse() * fit.core.model.t);
+    r.core = fit.core;
+    if (!homographies)
+        return r;
+    const double kThreshold = consistencyThreshold();
+    r.estimates.resize(n);
+    for (int i = 0; i < n; i++)
+    {
+        const PlaneDlt& d = dlts[i];
+        // A plane that still fits the subspace far worse than its noise allows after the
+        // reweighting (or whose constrained homography is singular) does not share the motion
+        // found: it keeps its own DLT, and the status says so.
+        const Eigen::Vector3d sv =
+            Eigen::JacobiSVD<Eigen::Matrix3d>(unvecRowMajor(fit.hOwn[i])).singularValues();
+        if (!(sv[2] > 1e-3 * sv[0]) || fit.consistency[i] > kThreshold)
+        {
+            r.status |= REFINE_HOMOGRAPHIES_INCONSISTENT_PLANE;
+            r.estimates[i] = inFrame(dltEstimate(d.points, d.dlt, d.frame, p.nl.sigma[i]),
+                                     d.frame, Frame::pixels());
+            continue;
+        }
+        const Eigen::MatrixXd Cx = nullVectorCovariance(d.points, fit.Uown[i], fit.sub[i],
+                                                        p.nl.sigma[i], d.frame.s(),
+                                                        d.frame.sp());
+        HomographyEstimate e;
+        e.h = fit.U * fit.sub[i].x;
+        e.covariance = fit.U * Cx * fit.U.transpose();
+        r.estimates[i] = inFrame(e, p.f, Frame::pixels());
+    }
+    return r;
+}
+
+SingleHomographyTest singleTest(const JointProblem& p, const std::vector<PlaneDlt>& dlts)
+{
+    std::vector<double> separateSampson;
+    for (const PlaneDlt& d : dlts)
+        separateSampson.push_back(d.sampson);
+    return singleHomographyTest(p.planes, p.all, separateSampson, p.nl.sigma, p.f.s(),
+                                p.f.sp());
+}
+
+// One homography for all planes: the DLT of all points, its covariance at the pooled noise.
+JointEstimate singleResult(const JointProblem& p, const SingleHomographyTest& single)
+{
+    JointEstimate j;
+    j.single = true;
+    j.singleH = single.joint.h;
+    j.result.sigmas = p.nl.sigma;
+    j.result.hasFrame = true;
+    j.result.frame = p.f;
+    const double sigma = std::sqrt(single.jointSampson / std::max(1, 2 * p.all.size() - 8));
+    j.result.estimates.assign(p.h.size(), inFrame(dltEstimate(p.all, single.joint, p.f, sigma),
+                                                  p.f, Frame::pixels()));
+    return j;
+}
+
+} // namespace
+
+JointEstimate estimateJointly(const JointProblem& p, const std::vector<PlaneDlt>& dlts,
+                              const std::vector<Eigen::Matrix3d>& initialHomographies,
+                              const RefineHomographiesParams& params, bool homographies)
+{
+    // Step 3 (ours): one homography for every plane? Kept against separate homographies, it is
+    // tested again against the shared motion found by (8), a nested alternative with far fewer
+    // degrees of freedom (doc/method.md, "Step 3").
+    const SingleHomographyTest single = singleTest(p, dlts);
+    const bool singleCandidate = single.keptAgainstSeparate();
+    if (singleCandidate && single.noiseFree)
+        return singleResult(p, single);
+    const SubspaceFit fit = fitSubspace(p, dlts, initialHomographies, params);
+    if (singleCandidate && single.keptAgainstSharedMotion(fit.consistency))
+        return singleResult(p, single);
+    JointEstimate j;
+    j.result = subspaceResult(p, dlts, fit, homographies);
+    return j;
+}
+
+MethodResult estimateSubspaceMethod(const JointProblem& p, const std::vector<PlaneDlt>& dlts,
+                                   const std::vector<Eigen::Matrix3d>& initialHomographies,
+                                   const RefineHomographiesParams& params)
+{
+    JointEstimate j = estimateJointly(p, dlts, initialHomographies, params, true);
+    if (j.single)
+        j.result.status |= REFINE_HOMOGRAPHIES_SINGLE_HOMOGRAPHY;
+    return j.result;
+}
+
+MethodResult estimateRank4(const JointProblem& p, const std::vector<PlaneDlt>& dlts)
+{
+    const SingleHomographyTest single = singleTest(p, dlts);
+    if (single.keptAgainstSeparate())
+    {
+        MethodResult r = singleResult(p, single).result;
+        r.status |= REFINE_HOMOGRAPHIES_SINGLE_HOMOGRAPHY;
+        return r;
+    }
+    const int n = (int)p.h.size();
+    MethodResult r;
+    r.sigmas = p.nl.sigma;
+    r.hasFrame = true;
+    r.frame = p.f;
+    // Naive rank-4 projection (Shashua & Avidan): SVD of the 9 x n matrix of homographies.
+    Eigen::MatrixXd H(9, n);
+    for (int i = 0; i < n; i++)
+        H.col(i) = p.h[i];
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(H, Eigen::ComputeThinU);
+    const Matrix94d U = svd.matrixU().leftCols<4>();
+    const Matrix9d P = U * U.transpose();
+    r.subspace = U;
+    for (int i = 0; i < n; i++)
+    {
+        HomographyEstimate e;
+        e.h = P * p.h[i];
+        e.covariance = P * (p.cov[i] * (p.nl.sigma[i] * p.nl.sigma[i] /
+                                        (p.nl.weightSigma[i] * p.nl.weightSigma[i]))) * P;
+        r.estimates.push_back(inFrame(e, p.f, Frame::pixels()));
+    }
+    return r;
+}
+
+}}} // namespace cv::multihomography::detail
