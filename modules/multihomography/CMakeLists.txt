@@ -36,6 +36,8 @@ endif()
 
 ocv_define_module(multihomography opencv_core ${MH_GEOMETRY_MODULE} WRAP python)
 ocv_target_link_libraries(${the_module} PRIVATE Ceres::ceres Eigen3::Eigen)
+# The sources in src/<subsystem>/ include the module's internal headers by their path under src/.
+target_include_directories(${the_module} PRIVATE ${CMAKE_CURRENT_LIST_DIR}/src)
 
 # The accuracy tests also exercise internal functions (src/*.hpp), as the standalone build does:
 # export them, and give the test target the internal headers, Eigen and Ceres.

@@ -10,22 +10,18 @@
 // Error index (20) against the noise-free points for the paper's 8 variants (DLT, proposed,
 // BA-DLT-0/1, BA-pro-0/1, BA-GT-0/1; 0 = objective (18), 1 = (17)) and the ML refinement.
 // Prints a Markdown table of means and medians per (sigma, r); optionally writes every error to
-// a CSV file and draws the errors in the layout of the paper's Figs. 2 and 3 (one panel per
-// sigma, r on the abscissa).
+// a CSV file, from which scripts/plot_accuracy.sh draws the layout of the paper's Figs. 2 and 3.
 //   accuracy_table [--scenes=100] [--sigmas=1,2.5] [--ratios=1,5] [--planes=3]
 //                  [--merton=samples/data/merton1/merton1.yml --noisy-plane=5]
-//                  [--csv=errors.csv] [--plot=prefix] [--progress]
+//                  [--csv=errors.csv] [--progress]
 //                  [--convergence | --convergence-only] [--model-test]
-// --plot writes <prefix>_others.png, <prefix>_noisy.png (means, as the paper) and the same
-// with _median. --convergence adds the study of Sect. 5.1.3: how often each initialization of
+// --convergence adds the study of Sect. 5.1.3: how often each initialization of
 // (8), and both together, reach the minimum reached from the true translation. --model-test adds
 // how often the model test rejects these scenes (where one motion does hold).
 // The paper's full grid: --sigmas=0.5,1,1.5,2,2.5 --ratios=1,2,3,4,5.
 
 #include "opencv2/multihomography/opencv_compat.hpp"
 #include <opencv2/core/utility.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 #include <opencv2/multihomography.hpp>
 
 #include <algorithm>
@@ -284,74 +280,6 @@ std::vector<Mat> estimate(const Variant& v, const multihomography::SyntheticScen
     return H;
 }
 
-// The errors (means or medians) of every variant over r, one panel per sigma, for the noisy
-// plane (plane 3) or the others (the layout of the paper's Figs. 2 and 3). Curves are clipped at
-// twice the largest median in the panel: the plain DLT of a small plane under strong noise fails
-// by hundreds of pixels now and then, and its mean would flatten every other curve.
-typedef std::map<std::pair<double, double>, std::vector<std::vector<double> > > Means;
-
-void drawFigure(const std::string& file, const std::string& title,
-                const std::vector<double>& sigmas, const std::vector<double>& ratios,
-                const Means& means, const Means& medians)
-{
-    const int pw = 420, ph = 320, m = 48, legend = 240;
-    Mat img(ph + 40, pw * (int)sigmas.size() + legend, CV_8UC3, Scalar::all(255));
-    putText(img, title, Point(10, 24), FONT_HERSHEY_SIMPLEX, 0.6, Scalar::all(0), 1, LINE_AA);
-    const Scalar colours[] = {{0, 0, 0}, {0, 0, 220}, {200, 120, 0}, {200, 120, 0},
-                              {0, 160, 0}, {0, 160, 0}, {150, 150, 150}, {150, 150, 150},
-                              {200, 0, 200}};
-    const int nv = (int)(sizeof(kVariants) / sizeof(kVariants[0]));
-    for (size_t si = 0; si < sigmas.size(); si++)
-    {
-        double top = 0;
-        for (double r : ratios)
-            for (double v : medians.at({sigmas[si], r})[0])
-                top = std::max(top, 2 * v);
-        const Point o((int)si * pw + m, 40 + ph - m);
-        const int w = pw - m - 12, h = ph - m - 20;
-        rectangle(img, Point(o.x, o.y - h), Point(o.x + w, o.y), Scalar::all(0));
-        putText(img, cv::format("sigma %.1f", sigmas[si]), Point(o.x + 8, o.y - h + 18),
-                FONT_HERSHEY_SIMPLEX, 0.5, Scalar::all(0), 1, LINE_AA);
-        for (int t = 0; t <= 4; t++)
-            putText(img, cv::format("%.2f", top * t / 4), Point(o.x - 44, o.y - h * t / 4 + 4),
-                    FONT_HERSHEY_SIMPLEX, 0.35, Scalar::all(0), 1, LINE_AA);
-        const double r0 = *std::min_element(ratios.begin(), ratios.end());
-        const double r1 = *std::max_element(ratios.begin(), ratios.end());
-        const auto x = [&](size_t i) {
-            return r1 > r0 ? o.x + (int)(w * (ratios[i] - r0) / (r1 - r0)) : o.x + w / 2;
-        };
-        for (size_t i = 0; i < ratios.size(); i++)
-            putText(img, cv::format("%g", ratios[i]), Point(x(i) - 4, o.y + 16),
-                    FONT_HERSHEY_SIMPLEX, 0.4, Scalar::all(0), 1, LINE_AA);
-        putText(img, "r", Point(o.x + w / 2, o.y + 34), FONT_HERSHEY_SIMPLEX, 0.45,
-                Scalar::all(0), 1, LINE_AA);
-        for (int v = 0; v < nv; v++)
-        {
-            std::vector<Point> curve;
-            for (size_t i = 0; i < ratios.size(); i++)
-            {
-                const double e = std::min(means.at({sigmas[si], ratios[i]})[0][v], top);
-                curve.push_back(Point(x(i), o.y - (int)(h * e / top)));
-            }
-            const int thickness = v % 2 == 1 && v >= 2 && v <= 7 ? 1 : 2; // dashed-like: (17)
-            polylines(img, curve, false, colours[v], thickness, LINE_AA);
-            for (const Point& p : curve)
-                circle(img, p, 3, colours[v], FILLED, LINE_AA);
-        }
-    }
-    for (int v = 0; v < nv; v++)
-    {
-        const Point p(pw * (int)sigmas.size() + 10, 60 + 22 * v);
-        line(img, p, p + Point(24, 0), colours[v], v % 2 == 1 && v >= 2 && v <= 7 ? 1 : 2);
-        putText(img, kVariants[v].name, p + Point(30, 4), FONT_HERSHEY_SIMPLEX, 0.4,
-                Scalar::all(0), 1, LINE_AA);
-    }
-    putText(img, "clipped at 2 x the largest median",
-            Point(pw * (int)sigmas.size() + 10, 60 + 22 * nv), FONT_HERSHEY_SIMPLEX, 0.35,
-            Scalar::all(0), 1, LINE_AA);
-    imwrite(file, img, {IMWRITE_PNG_COMPRESSION, 9});
-    std::printf("-> %s\n", file.c_str());
-}
 
 } // namespace
 
@@ -369,7 +297,6 @@ int main(int argc, char** argv)
                              "{tolerance|1e-6|Sect. 5.1.3: relative excess over the lowest "
                              "minimum that counts as a miss}"
                              "{csv||write every error to this CSV file}"
-                             "{plot||draw <plot>_others[_median].png, <plot>_noisy[_median].png}"
                              "{progress||print the progress to stderr}{help h||}");
     if (parser.has("help"))
     {
@@ -379,7 +306,7 @@ int main(int argc, char** argv)
     const int scenes = parser.get<int>("scenes"), planes = parser.get<int>("planes");
     const std::vector<double> sigmas = parseList(parser.get<String>("sigmas"));
     const std::vector<double> ratios = parseList(parser.get<String>("ratios"));
-    const String csvPath = parser.get<String>("csv"), plotPrefix = parser.get<String>("plot");
+    const String csvPath = parser.get<String>("csv");
     const String mertonFile = parser.get<String>("merton");
     const int noisyPlane = parser.get<int>("noisy-plane");
     const bool progress = parser.has("progress"), only = parser.has("convergence-only");
@@ -420,15 +347,10 @@ int main(int argc, char** argv)
                 "(median)\n\n", scenes, proto.name.c_str(), noisy + 1);
     const int nv = (int)(sizeof(kVariants) / sizeof(kVariants[0]));
     const int cells = (int)(sigmas.size() * ratios.size());
-    Means means, medians;  // per (sigma, r): [others, noisy plane][variant]
     int done = 0;
     for (double sigma : sigmas)
         for (double ratio : only ? std::vector<double>() : ratios)
         {
-            std::vector<std::vector<double> >& mean2 = means[{sigma, ratio}];
-            std::vector<std::vector<double> >& median2 = medians[{sigma, ratio}];
-            mean2.assign(2, std::vector<double>(nv));
-            median2 = mean2;
             std::printf("sigma %.1f, r %g\n\n| variant | planes other than %d | plane %d |\n"
                         "|---|---|---|\n", sigma, ratio, noisy + 1, noisy + 1);
             for (int vi = 0; vi < nv; vi++)
@@ -457,12 +379,8 @@ int main(int argc, char** argv)
                         failed++;
                     }
                 }
-                mean2[0][vi] = mean(others);
-                mean2[1][vi] = mean(noisyErrors);
-                median2[0][vi] = median(others);
-                median2[1][vi] = median(noisyErrors);
-                std::printf("| %s | %.3f (%.3f) | %.3f (%.3f) |%s\n", v.name, mean2[0][vi],
-                            median2[0][vi], mean2[1][vi], median2[1][vi],
+                std::printf("| %s | %.3f (%.3f) | %.3f (%.3f) |%s\n", v.name, mean(others),
+                            median(others), mean(noisyErrors), median(noisyErrors),
                             failed ? cv::format(" %d failed", failed).c_str() : "");
                 if (progress)
                     std::fprintf(stderr, "\r[%3d%%] sigma %.1f r %g %-20s",
@@ -532,26 +450,5 @@ int main(int argc, char** argv)
     }
     if (progress)
         std::fprintf(stderr, "\n");
-    if (!plotPrefix.empty() && !only)
-    {
-        // Panels read the noisy plane's curves from index 1, the others' from index 0; the
-        // paper plots means, the medians show the typical scene.
-        for (int which = 0; which < 2; which++)
-            for (int useMedian = 0; useMedian < 2; useMedian++)
-            {
-                Means m, md;
-                for (const auto& kv : useMedian ? medians : means)
-                    m[kv.first] = {kv.second[which]};
-                for (const auto& kv : medians)
-                    md[kv.first] = {kv.second[which]};
-                drawFigure(plotPrefix + (which ? "_noisy" : "_others") +
-                               (useMedian ? "_median.png" : ".png"),
-                           cv::format("%s: %s, %s error index (20) against r",
-                                      proto.name.c_str(),
-                                      which ? "the noisy plane" : "the other planes",
-                                      useMedian ? "median" : "mean"),
-                           sigmas, ratios, m, md);
-            }
-    }
     return 0;
 }

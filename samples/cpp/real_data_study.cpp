@@ -236,8 +236,9 @@ Mat failedPanel(const cv::Size& size, const std::string& why)
     return out;
 }
 
-//! 2 x 2 grid: image 2 with the planes, then the residuals of DLT, proposed and BA-pro-0 (the
-//! fits in r.full), every panel at most 400 px wide. Fills FullFit::meanDiff.
+//! 3 x 2 grid: image 2 with the planes, the residuals of DLT, proposed and BA-pro-0 (the fits in
+//! r.full), then the signed differences DLT - proposed and DLT - BA-pro-0; every panel at most
+//! 400 px wide. Fills FullFit::meanDiff.
 void writeResidualPicture(const fs::path& file, const PictureInput& in, SceneResult& r,
                           const std::vector<double>& heldOut)
 {
@@ -270,12 +271,34 @@ void writeResidualPicture(const fs::path& file, const PictureInput& in, SceneRes
         }
         panels.push_back(withCaption(panel, caption));
     }
-    Mat top, bottom, grid;
-    cv::hconcat(panels[0], panels[1], top);
-    cv::hconcat(panels[2], panels[3], bottom);
-    cv::vconcat(top, bottom, grid);
+    // Where each joint estimate helps and hurts against the DLT: the signed difference of the
+    // residuals (the residual pictures alone look alike when the gains are small).
+    for (size_t k = 1; k < r.full.size(); k++)
+    {
+        Mat panel;
+        std::string caption = std::string("|DLT| - |") + kPictured[k] + "|";
+        if (r.full[0].failure.empty() && r.full[k].failure.empty())
+        {
+            cv::Vec3d shares;
+            panel = residualDifferencePanel(in.views, in.kept, r.full[0].H, r.full[k].H, shares,
+                                            16, width);
+            caption += cv::format(": smaller %.0f %%, larger %.0f %%", 100 * shares[0],
+                                  100 * shares[2]);
+        }
+        else
+        {
+            double s = 1;
+            panel = failedPanel(shrinkToWidth(in.views.img2, width, s).size(), "a fit failed");
+        }
+        panels.push_back(withCaption(panel, caption));
+    }
+    Mat rows[3], grid;
+    for (int i = 0; i < 3; i++)
+        cv::hconcat(panels[2 * i], panels[2 * i + 1], rows[i]);
+    cv::vconcat(std::vector<Mat>(rows, rows + 3), grid);
     grid = withCaption(grid, "inside each plane (hull of its inliers in image 2); grey outside. "
-                             "mean |diff| in grey levels, unscaled.");
+                             "mean |diff| in grey levels, unscaled. Last row: green where the "
+                             "joint residual is smaller, red where larger (16 levels saturate)");
     grid = withCaption(grid, "Residuals 255 - min(255, 2 |I2 - H_i I1|): the darker, the bigger "
                              "the difference (as Chen & Suter 2009, Figs. 8-15)");
     writeImage(file, grid);

@@ -471,25 +471,43 @@ struct ResidualStyle
     int maxWidth = 0;
 };
 
-//! |I2 - warp(I1, H_i)| inside the convex hull of each plane's points in image 2 (where hulls
-//! overlap, the later plane is shown), grey elsewhere; returns the picture and the mean absolute
-//! difference (grey levels, full resolution, unscaled) inside the planes.
-inline Mat residualPanel(const Views& v, const Planes& p, const std::vector<Mat>& H,
-                         double& meanDiff, const ResidualStyle& style = ResidualStyle())
+//! |I2 - warp(I1, H_i)| (CV_8U, full resolution) inside the convex hull of each plane's points
+//! in image 2 (where hulls overlap, the later plane is shown), 128 elsewhere; `covered` marks
+//! the planes.
+inline Mat residualImage(const Views& v, const Planes& p, const std::vector<Mat>& H,
+                         Mat& covered)
 {
     Mat gray1, gray2;
     cv::cvtColor(v.img1, gray1, cv::COLOR_BGR2GRAY);
     cv::cvtColor(v.img2, gray2, cv::COLOR_BGR2GRAY);
-    Mat panel(gray2.size(), CV_8U, cv::Scalar(128)), covered(gray2.size(), CV_8U, cv::Scalar(0));
+    Mat residual(gray2.size(), CV_8U, cv::Scalar(128));
+    covered = Mat(gray2.size(), CV_8U, cv::Scalar(0));
     for (size_t i = 0; i < p.size(); i++)
     {
         Mat warped, diff, region(gray2.size(), CV_8U, cv::Scalar(0));
         cv::warpPerspective(gray1, warped, H[i], gray2.size());
         cv::absdiff(gray2, warped, diff);
         cv::fillConvexPoly(region, hullInImage2(p.dst[i]), cv::Scalar(255));
-        diff.copyTo(panel, region);
+        diff.copyTo(residual, region);
         covered |= region;
     }
+    return residual;
+}
+
+//! Outlines each plane's hull on a panel shrunk by `s`.
+inline void drawHulls(Mat& panel, const Planes& p, double s)
+{
+    for (size_t i = 0; i < p.size(); i++)
+        cv::polylines(panel, hullInImage2(p.dst[i], s), true, planeColor(i), 1, cv::LINE_AA);
+}
+
+//! The residual image of `H` as a picture (see ResidualStyle) with the planes' hulls; returns
+//! the mean absolute difference (grey levels, full resolution, unscaled) inside the planes.
+inline Mat residualPanel(const Views& v, const Planes& p, const std::vector<Mat>& H,
+                         double& meanDiff, const ResidualStyle& style = ResidualStyle())
+{
+    Mat covered;
+    Mat panel = residualImage(v, p, H, covered);
     meanDiff = cv::mean(panel, covered)[0];
     if (style.darkGain > 0)
     {
@@ -501,8 +519,46 @@ inline Mat residualPanel(const Views& v, const Planes& p, const std::vector<Mat>
     panel = shrinkToWidth(panel, style.maxWidth, s);
     Mat out;
     cv::cvtColor(panel, out, cv::COLOR_GRAY2BGR);
-    for (size_t i = 0; i < p.size(); i++)
-        cv::polylines(out, hullInImage2(p.dst[i], s), true, planeColor(i), 1, cv::LINE_AA);
+    drawHulls(out, p, s);
+    return out;
+}
+
+//! Where one estimate helps and where it hurts: the signed difference |I2 - warp(I1, A_i)| -
+//! |I2 - warp(I1, B_i)| of the two residual images inside the planes, green where B's residual
+//! is smaller, red where it is larger, saturated at `saturation` grey levels; grey outside the
+//! planes. Returns the fraction of the planes' pixels where B's residual is smaller, equal and
+//! larger (in `shares`).
+inline Mat residualDifferencePanel(const Views& v, const Planes& p, const std::vector<Mat>& A,
+                                   const std::vector<Mat>& B, cv::Vec3d& shares,
+                                   double saturation = 16, int maxWidth = 0)
+{
+    Mat covered, unused;
+    Mat a = residualImage(v, p, A, covered), b = residualImage(v, p, B, unused);
+    Mat d;
+    cv::subtract(a, b, d, cv::noArray(), CV_32F);  // > 0: B better
+    const double inside = std::max(1, cv::countNonZero(covered));
+    shares = cv::Vec3d(cv::countNonZero((d > 0) & covered) / inside,
+                       cv::countNonZero((d == 0) & covered) / inside,
+                       cv::countNonZero((d < 0) & covered) / inside);
+    Mat better, worse;
+    cv::max(d, 0, better);
+    cv::max(-d, 0, worse);
+    std::vector<Mat> bgr(3);
+    const double g = 255.0 / saturation;
+    Mat gb, gw;
+    better.convertTo(gb, CV_8U, g);  // saturates at 255
+    worse.convertTo(gw, CV_8U, g);
+    // Black where equal; green channel for B better, red for B worse.
+    bgr[0] = Mat::zeros(d.size(), CV_8U);
+    bgr[1] = gb;
+    bgr[2] = gw;
+    Mat panel;
+    cv::merge(bgr, panel);
+    Mat out(panel.size(), CV_8UC3, cv::Scalar::all(128));
+    panel.copyTo(out, covered);
+    double s = 1.0;
+    out = shrinkToWidth(out, maxWidth, s);
+    drawHulls(out, p, s);
     return out;
 }
 
