@@ -79,7 +79,6 @@ struct CoreOutcome
     int iterations = 0;
     int initialization = 0;
     double objectiveFromHomographies = -1, objectiveFromEpipole = -1, objectiveFromInitial = -1;
-    bool converged = true;
     std::vector<CoreModel> solutions;
 };
 

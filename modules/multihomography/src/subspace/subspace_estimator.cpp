@@ -138,7 +138,6 @@ CoreOutcome solveCore(const std::vector<Vector9d>& h, const std::vector<Matrix9d
     out.model = best.model;
     out.objective = best.objective;
     out.iterations = best.iterations;
-    out.converged = best.converged;
     return out;
 }
 
