@@ -45,7 +45,8 @@ STYLES = {
 
 
 def read(path):
-    """errors[(sigma, r, variant, noisy?)] -> list of error indices, and the plane count."""
+    """The CSV rows of accuracy_table (planes,sigma,ratio,variant,seed,plane,error) and the plane
+    count."""
     rows = list(csv.DictReader(open(path, newline="")))
     if not rows:
         raise SystemExit(f"{path}: no rows")
