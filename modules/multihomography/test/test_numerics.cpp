@@ -18,7 +18,6 @@
 #include "subspace/dlt.hpp"
 #include "subspace/normalization.hpp"
 #include "subspace/translation.hpp"
-#include "subspace/weighted_low_rank.hpp"
 
 #include <random>
 
@@ -158,8 +157,7 @@ TEST(MultiHomography_Numerics, appendix_identities)
     Eigen::Matrix<double, 6, 1> L;
     L << l[0] * l[0], l[1] * l[1], l[2] * l[2], l[0] * l[1], l[0] * l[2], l[1] * l[2];
     std::vector<Matrix9d> unit(3, Matrix9d::Identity());
-    Eigen::MatrixXd M, CM;
-    buildM(sc.h, unit, selectPairs(unit, 5), M, CM);
+    const Eigen::MatrixXd M = buildM(sc.h, selectPairs(unit, 5));
     EXPECT_LT((M * L).norm(), 1e-12 * M.norm());
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(M, Eigen::ComputeFullV);
     const Eigen::VectorXd s = svd.singularValues();
@@ -169,146 +167,17 @@ TEST(MultiHomography_Numerics, appendix_identities)
     EXPECT_LT((sc.t.transpose() * S).norm(), 1e-12 * S.norm());  // Appendix C
     const Eigen::Vector3d sS = Eigen::JacobiSVD<Eigen::Matrix<double, 3, 9> >(S).singularValues();
     EXPECT_GT(sS[1], 1e-6 * sS[0]);
-    // translationFromHomographies recovers t exactly, weighted or not.
+    // translationFromHomographies recovers t exactly.
     std::vector<Matrix9d> cov(3);
     for (int i = 0; i < 3; i++)
         cov[i] = 1e-6 * (Matrix9d::Identity() - sc.h[i] * sc.h[i].transpose());
-    for (bool weighted : {false, true})
-    {
-        const TranslationEstimate te = translationFromHomographies(sc.h, cov, weighted);
-        EXPECT_NEAR(std::abs(te.t.dot(sc.t)), 1.0, 1e-10) << "weighted " << weighted;
-        EXPECT_TRUE(te.wellConditioned);
-    }
+    const TranslationEstimate fromM = translationFromHomographies(sc.h, cov);
+    EXPECT_NEAR(std::abs(fromM.t.dot(sc.t)), 1.0, 1e-10);
+    EXPECT_TRUE(fromM.wellConditioned);
     // The epipole of F is t as well.
     Eigen::Vector3d te;
     ASSERT_TRUE(epipoleFromFundamental(concatenatePlanes(sc.planes), te));
     EXPECT_NEAR(std::abs(te.dot(sc.t)), 1.0, 1e-10);
-}
-
-// Appendix E: C_zeta = Phi diag(C_i) Phi^T with Phi the Jacobian of vec(M^T) by finite
-// differences.
-TEST(MultiHomography_Numerics, m_covariance_matches_finite_difference_jacobian)
-{
-    std::mt19937 rng(3);
-    std::normal_distribution<double> g;
-    const int n = 4;
-    std::vector<Vector9d> h(n);
-    std::vector<Matrix9d> C(n);
-    for (int i = 0; i < n; i++)
-    {
-        for (int k = 0; k < 9; k++)
-            h[i][k] = g(rng);
-        Matrix9d X;
-        for (int k = 0; k < 81; k++)
-            X.data()[k] = g(rng);
-        C[i] = X * X.transpose();
-    }
-    const std::vector<std::pair<int, int> > pairs = selectPairs(C, 5);
-    Eigen::MatrixXd M, CM;
-    buildM(h, C, pairs, M, CM);
-    auto vecM = [&](const std::vector<Vector9d>& hh) {
-        Eigen::MatrixXd Mx, Cx;
-        buildM(hh, C, pairs, Mx, Cx);
-        Eigen::MatrixXd Mt = Mx.transpose();
-        return Eigen::VectorXd(Eigen::Map<Eigen::VectorXd>(Mt.data(), Mt.size()));
-    };
-    Eigen::MatrixXd Phi(18 * pairs.size(), 9 * n);
-    const double step = 1e-6;
-    for (int i = 0; i < n; i++)
-        for (int k = 0; k < 9; k++)
-        {
-            std::vector<Vector9d> hp = h, hm = h;
-            hp[i][k] += step;
-            hm[i][k] -= step;
-            Phi.col(9 * i + k) = (vecM(hp) - vecM(hm)) / (2 * step);
-        }
-    Eigen::MatrixXd Ceta = Eigen::MatrixXd::Zero(9 * n, 9 * n);
-    for (int i = 0; i < n; i++)
-        Ceta.block<9, 9>(9 * i, 9 * i) = C[i];
-    const Eigen::MatrixXd ref = Phi * Ceta * Phi.transpose();
-    EXPECT_LT((CM - ref).norm(), 1e-6 * ref.norm());
-}
-
-TEST(MultiHomography_Numerics, null_space_gradient_matches_finite_differences)
-{
-    std::mt19937 rng(11);
-    std::normal_distribution<double> g;
-    Eigen::MatrixXd Y(9, 6), X(54, 54), N(6, 3);
-    for (int k = 0; k < Y.size(); k++)
-        Y.data()[k] = g(rng);
-    for (int k = 0; k < X.size(); k++)
-        X.data()[k] = g(rng);
-    for (int k = 0; k < N.size(); k++)
-        N.data()[k] = g(rng);
-    const Eigen::MatrixXd C = X * X.transpose() + Eigen::MatrixXd::Identity(54, 54);
-    Eigen::MatrixXd grad;
-    nullSpaceObjective(Y, C, N, &grad);
-    Eigen::MatrixXd fd(6, 3);
-    const double h = 1e-6;
-    for (int k = 0; k < N.size(); k++)
-    {
-        Eigen::MatrixXd Np = N, Nm = N;
-        Np.data()[k] += h;
-        Nm.data()[k] -= h;
-        fd.data()[k] = (nullSpaceObjective(Y, C, Np) - nullSpaceObjective(Y, C, Nm)) / (2 * h);
-    }
-    EXPECT_LT((grad - fd).norm(), 1e-6 * fd.norm()) << grad << "\n" << fd;
-    // The objective depends on span(N) only.
-    Eigen::Matrix3d Q = 3 * Eigen::Matrix3d::Identity();
-    for (int k = 0; k < 9; k++)
-        Q.data()[k] += g(rng);
-    EXPECT_NEAR(nullSpaceObjective(Y, C, N * Q), nullSpaceObjective(Y, C, N),
-                1e-9 * nullSpaceObjective(Y, C, N));
-}
-
-TEST(MultiHomography_Numerics, weighted_null_space)
-{
-    std::mt19937 rng(5);
-    std::normal_distribution<double> g;
-    // Y = A B^T + noise, rank 3, 9 x 6.
-    Eigen::MatrixXd A(9, 3), B(6, 3);
-    for (int k = 0; k < A.size(); k++)
-        A.data()[k] = g(rng);
-    for (int k = 0; k < B.size(); k++)
-        B.data()[k] = g(rng);
-    const Eigen::MatrixXd Y0 = A * B.transpose();
-    // Noise-free: the exact null space, whatever the weights.
-    Eigen::MatrixXd X(54, 54);
-    for (int k = 0; k < X.size(); k++)
-        X.data()[k] = g(rng);
-    const Eigen::MatrixXd C = 1e-4 * X * X.transpose();
-    const WeightedNullSpace exact = weightedNullSpace(Y0, C, 3);
-    EXPECT_LT((Y0 * exact.N).norm(), 1e-10 * Y0.norm());
-    // Isotropic covariance: the SVD null space is optimal.
-    Eigen::MatrixXd Y = Y0;
-    for (int k = 0; k < Y.size(); k++)
-        Y.data()[k] += 0.01 * g(rng);
-    const WeightedNullSpace iso = weightedNullSpace(Y, Eigen::MatrixXd::Identity(54, 54), 3);
-    EXPECT_NEAR(iso.cost, iso.svdCost, 1e-9 * iso.svdCost);
-    // Heteroscedastic noise drawn from C: the weighted null space is closer to the truth than
-    // the SVD one on average, and its cost never exceeds the SVD one's.
-    Eigen::LLT<Eigen::MatrixXd> llt(C);
-    double errW = 0, errS = 0;
-    for (int trial = 0; trial < 50; trial++)
-    {
-        Eigen::VectorXd z(54);
-        for (int k = 0; k < 54; k++)
-            z[k] = g(rng);
-        const Eigen::VectorXd e = llt.matrixL() * z;
-        Eigen::MatrixXd Yn = Y0;
-        for (int r = 0; r < 9; r++)
-            for (int c = 0; c < 6; c++)
-                Yn(r, c) += e[6 * r + c];
-        const WeightedNullSpace w = weightedNullSpace(Yn, C, 3);
-        EXPECT_LE(w.cost, w.svdCost * (1 + 1e-12));
-        const Eigen::MatrixXd Ns =
-            Eigen::JacobiSVD<Eigen::MatrixXd>(Yn, Eigen::ComputeFullV).matrixV().rightCols(3);
-        errW += (Y0 * w.N).norm();
-        errS += (Y0 * Ns).norm();
-    }
-    std::printf("null-space residual |Y0 N|: weighted %.4g, SVD %.4g (sum over 50 trials)\n",
-                errW, errS);
-    EXPECT_LT(errW, errS);
 }
 
 // A random model with h = model + noise, weights from random covariances of rank 8.

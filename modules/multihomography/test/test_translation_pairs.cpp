@@ -6,9 +6,9 @@
 
 #include "test_precomp.hpp"
 
-// Issue 6: M of Appendix A has 3 C(n, 2) rows and its covariance C_M is 18 C(n, 2) square, so
-// translationFromHomographies builds M from the pairs of the kMaxPlanesInM best-determined
-// planes only. These tests measure what that bound costs: t from the bounded M against t from
+// Issue 6: M of Appendix A has 3 C(n, 2) rows (and the covariance C_M of its weighted null
+// space, since dropped, was 18 C(n, 2) square), so translationFromHomographies builds M from the
+// pairs of the kMaxPlanesInM best-determined planes only. These tests measure what that bound costs: t from the bounded M against t from
 // all pairs on many-plane scenes, and the joint estimate against the DLT when the bound is
 // active. Scenes come from scene_builder.hpp (seeded).
 
@@ -65,7 +65,7 @@ PlanePoints toPlanePoints(const Mat& src, const Mat& dst)
 
 //! Angle (rad) between t from the per-plane DLTs, with M from the pairs of maxPlanes planes, and
 //! the true translation direction, both in the jointly normalized frame of the algorithm.
-void translationErrors(const SyntheticScene& sc, const std::vector<int>& bounds, bool weighted,
+void translationErrors(const SyntheticScene& sc, const std::vector<int>& bounds,
                        std::vector<std::vector<double> >& errors)
 {
     std::vector<PlanePoints> planes;
@@ -88,49 +88,46 @@ void translationErrors(const SyntheticScene& sc, const std::vector<int>& bounds,
     tTrue = (Tp * tTrue).normalized();
     for (size_t b = 0; b < bounds.size(); b++)
     {
-        const TranslationEstimate te = translationFromHomographies(h, cov, weighted, bounds[b]);
+        const TranslationEstimate te = translationFromHomographies(h, cov, bounds[b]);
         errors[b].push_back(std::acos(std::min(1.0, std::abs(te.t.dot(tTrue)))));
     }
 }
 
 // 8 planes: M from the kMaxPlanesInM (3) best planes (3 pairs, the default) and from the 5 best
-// (10 pairs) against all 28 pairs, weighted as in SUBSPACE and unweighted. This t only starts
-// the minimization of (8). From 5 planes it is as good as from all pairs; from 3 it is a worse
-// start (weighted: median 0.233 against 0.128 rad), but SUBSPACE's final homographies are not
-// worse: its mean error index over 100 seeded scenes per cell, against BA-GT-0, is 1.029x
+// (10 pairs) against all 28 pairs. This t only starts the minimization of (8). From 5 planes it
+// is as good as from all pairs; from 3 it is a worse start, but SUBSPACE's final homographies are
+// not worse: its mean error index over 100 seeded scenes per cell, against BA-GT-0, was 1.029x
 // against 1.033x (the bound of 5) at 4 planes, 1.039x against 1.050x at 5, 1.109x against
 // 1.183x at 5 planes with the third 3 times noisier, and unchanged at 12 planes (next test),
-// while (8) at 5 planes costs a quarter of the time (perf_refine).
+// while (8) at 5 planes cost a quarter of the time (perf_refine; measured with the weighted
+// null space of M, since dropped).
 TEST(MultiHomography_TranslationPairs, bounded_m_costs_little_against_all_pairs)
 {
     const int scenes = 60, n = 8;
     const std::vector<int> bounds = {kMaxPlanesInM, 5, n};
-    for (bool weighted : {true, false})
+    std::mt19937_64 rng(606);
+    std::vector<std::vector<double> > errors(bounds.size());
+    for (int s = 0; s < scenes; s++)
+        translationErrors(manyPlaneScene(n, rng), bounds, errors);
+    const double byDefault = median(errors[0]), bounded = median(errors[1]);
+    const double all = median(errors[2]);
+    int worse = 0, better = 0;
+    for (int s = 0; s < scenes; s++)
     {
-        std::mt19937_64 rng(606);
-        std::vector<std::vector<double> > errors(bounds.size());
-        for (int s = 0; s < scenes; s++)
-            translationErrors(manyPlaneScene(n, rng), bounds, weighted, errors);
-        const double byDefault = median(errors[0]), bounded = median(errors[1]);
-        const double all = median(errors[2]);
-        int worse = 0, better = 0;
-        for (int s = 0; s < scenes; s++)
-        {
-            worse += errors[1][s] > 2 * errors[2][s];
-            better += errors[2][s] > 2 * errors[1][s];
-        }
-        std::printf("  t error (%s), %d planes, median over %d scenes: M of %d planes %.4f rad, "
-                    "of 5 planes %.4f rad, of all %d planes %.4f rad; 5 planes > 2x worse than "
-                    "all in %d scenes, > 2x better in %d\n", weighted ? "weighted" : "plain SVD",
-                    n, scenes, kMaxPlanesInM, byDefault, bounded, n, all, worse, better);
-        // The bound of 5 may lose a little: fewer pairs, fewer equations. It must not lose much.
-        EXPECT_LT(bounded, 1.25 * all) << "weighted " << weighted;
-        EXPECT_LE(worse, better + scenes / 10) << "weighted " << weighted;
-        // The default bound's t is a start: worse, but within 2x and far better than a random
-        // direction (~1 rad), which is what the test can tell.
-        EXPECT_LT(byDefault, 2.0 * all) << "weighted " << weighted;
-        EXPECT_LT(byDefault, 0.3) << "weighted " << weighted;
+        worse += errors[1][s] > 2 * errors[2][s];
+        better += errors[2][s] > 2 * errors[1][s];
     }
+    std::printf("  t error, %d planes, median over %d scenes: M of %d planes %.4f rad, of 5 "
+                "planes %.4f rad, of all %d planes %.4f rad; 5 planes > 2x worse than all in %d "
+                "scenes, > 2x better in %d\n", n, scenes, kMaxPlanesInM, byDefault, bounded, n,
+                all, worse, better);
+    // The bound of 5 may lose a little: fewer pairs, fewer equations. It must not lose much.
+    EXPECT_LT(bounded, 1.25 * all);
+    EXPECT_LE(worse, better + scenes / 10);
+    // The default bound's t is a start: worse, but within 2x and far better than a random
+    // direction (~1 rad), which is what the test can tell.
+    EXPECT_LT(byDefault, 2.0 * all);
+    EXPECT_LT(byDefault, 0.3);
 }
 
 // End to end with the bound active (12 planes > kMaxPlanesInM): SUBSPACE still improves on the

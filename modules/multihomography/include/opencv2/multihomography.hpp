@@ -84,7 +84,7 @@ enum RefineHomographiesStart
     //! From the SUBSPACE estimate (the paper's BA-pro; the default).
     REFINE_HOMOGRAPHIES_START_SUBSPACE = 0,
     //! From the independent normalized DLT homographies (BA-DLT): the motion closest to them
-    //! for t from their covariance-weighted \f$M\f$ and for t the epipole, both refined, the
+    //! for t from their \f$M\f$ and for t the epipole, both refined, the
     //! lower objective kept.
     REFINE_HOMOGRAPHIES_START_DLT = 1,
     //! From the caller's `initialHomographies` (the report overload of refineHomographies; e.g.
@@ -95,8 +95,8 @@ enum RefineHomographiesStart
 //! Initial translations tried by the SUBSPACE estimator (bit flags).
 enum RefineHomographiesInitialization
 {
-    //! \f$t\f$ from the homographies: null space of \f$M\f$ (Appendix A) by a \f$C_M\f$-weighted
-    //! rank-3 approximation, then the left null vector of \f$S\f$ (5); needs \f$n \ge 3\f$.
+    //! \f$t\f$ from the homographies: null space of \f$M\f$ (Appendix A), then the left null
+    //! vector of \f$S\f$ (5); needs \f$n \ge 3\f$.
     REFINE_HOMOGRAPHIES_INIT_HOMOGRAPHIES = 1,
     //! \f$t\f$ as the epipole in the second view: the left null vector of the fundamental
     //! matrix estimated from all points by the normalized 8-point algorithm.
@@ -105,7 +105,7 @@ enum RefineHomographiesInitialization
     //! REFINE_HOMOGRAPHIES_INIT_SPREAD).
     REFINE_HOMOGRAPHIES_INIT_BOTH = 3,
     //! \f$t\f$ from the caller's `initialHomographies` (the null space of their \f$M\f$, not
-    //! weighted); needs \f$n \ge 3\f$. Meant for studies with the ground truth (Sect. 5.1.3 of
+    //! covariances); needs \f$n \ge 3\f$. Meant for studies with the ground truth (Sect. 5.1.3 of
     //! @cite ChenSuter2009: the minimum of (8) reached from the true \f$t\f$ stands for the
     //! global one); combined with the other bits, the lowest objective (8) wins.
     REFINE_HOMOGRAPHIES_INIT_INITIAL = 4,
@@ -332,8 +332,7 @@ The SUBSPACE method (the default) follows Sect. 4.2 of @cite ChenSuter2009:
    level @cite ChenSuter2009JMIV;
 3. the translation \f$t\f$ from the homographies (Sect. 3.2.1: \f$M\f$ of Appendix A from the
    pairs of at most 5 planes, those with the smallest covariance, so that its size stays bounded;
-   its null space by the \f$C_M\f$-weighted rank-3 approximation of Appendix E, computed on the
-   Grassmann manifold @cite Manton2003) and/or the epipole of the fundamental matrix;
+   its null space, from the SVD) and/or the epipole of the fundamental matrix;
 4. minimization of (8) from each initialization, keeping the lower objective;
 5. DLT of every plane constrained to the subspace \f$[u, U_t]\f$ (15)-(16), denormalization (14).
 

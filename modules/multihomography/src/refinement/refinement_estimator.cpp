@@ -132,14 +132,14 @@ Starts refinementStarts(const std::vector<PlanePoints>& pixelPlanes,
         h[i] = e.h;
         cov[i] = e.covariance;
     }
-    // The caller's homographies: t from their M (exact for the truth). The DLT: t from the
-    // covariance-weighted M and from the epipole, both refined (nearly parallel planes make M
+    // The caller's homographies: t from their M (exact for the truth). The DLT: t from their M
+    // and from the epipole, both refined (nearly parallel planes make M
     // unreliable, and a start from it alone then often ends in a poor minimum).
     const bool fromDlt = params.refinementStart == REFINE_HOMOGRAPHIES_START_DLT;
     Eigen::Vector3d t;
     if (n >= 3)
         s.motions.push_back(motionFromCore(
-            initialModel(h, translationFromHomographies(h, cov, fromDlt).t)));
+            initialModel(h, translationFromHomographies(h, cov).t)));
     if ((n < 3 || fromDlt) && epipoleFromFundamental(concatenatePlanes(s.joint.planes), t))
         s.motions.push_back(motionFromCore(initialModel(h, t)));
     if (s.motions.empty())

@@ -79,7 +79,7 @@ CoreOutcome solveCore(const std::vector<Vector9d>& h, const std::vector<Matrix9d
     std::vector<std::pair<int, Eigen::Vector3d> > starts;
     if ((params.initialization & REFINE_HOMOGRAPHIES_INIT_HOMOGRAPHIES) && n >= 3)
     {
-        const TranslationEstimate te = translationFromHomographies(h, cov, params.weighted);
+        const TranslationEstimate te = translationFromHomographies(h, cov);
         if (!te.wellConditioned)
             status |= REFINE_HOMOGRAPHIES_ILL_CONDITIONED_M;
         starts.push_back(std::make_pair((int)REFINE_HOMOGRAPHIES_INIT_HOMOGRAPHIES, te.t));
@@ -187,7 +187,7 @@ SubspaceFit fitSubspace(const JointProblem& p, const std::vector<PlaneDlt>& dlts
         for (int i = 0; i < n; i++)
             hInit[i] =
                 vecRowMajor(p.f.Tp * initialHomographies[i] * p.f.T.inverse()).normalized();
-        initialT = translationFromHomographies(hInit, cov, false).t;
+        initialT = translationFromHomographies(hInit, cov).t;
     }
     fit.Uown.resize(n);
     fit.sub.resize(n);

@@ -7,7 +7,6 @@
 
 #include "precomp.hpp"
 #include "subspace/translation.hpp"
-#include "subspace/weighted_low_rank.hpp"
 
 #include <Eigen/SVD>
 #include <algorithm>
@@ -63,47 +62,14 @@ std::vector<std::pair<int, int> > selectPairs(const std::vector<Matrix9d>& covar
     return pairs;
 }
 
-void buildM(const std::vector<Vector9d>& h, const std::vector<Matrix9d>& covariances,
-            const std::vector<std::pair<int, int> >& pairs, Eigen::MatrixXd& M,
-            Eigen::MatrixXd& CM)
+Eigen::MatrixXd buildM(const std::vector<Vector9d>& h,
+                       const std::vector<std::pair<int, int> >& pairs)
 {
-    const int P = (int)pairs.size();
-    M.resize(3 * P, 6);
-    // Phi restricted to the planes that occur, one 18 x 9 block per (pair, plane): since M_ij is
-    // bilinear, d vec(M_ij^T) / d h_i[k] = vec(M(e_k, H_j)^T), and likewise for h_j.
-    std::vector<Eigen::Matrix<double, 18, 9> > dMi(P), dMj(P);
-    for (int k = 0; k < P; k++)
-    {
-        const Eigen::Matrix3d Hi = unvecRowMajor(h[pairs[k].first]);
-        const Eigen::Matrix3d Hj = unvecRowMajor(h[pairs[k].second]);
-        M.block<3, 6>(3 * k, 0) = pairMatrix(Hi, Hj);
-        for (int e = 0; e < 9; e++)
-        {
-            const Eigen::Matrix3d E = unvecRowMajor(Vector9d::Unit(e));
-            const Eigen::Matrix<double, 3, 6> Di = pairMatrix(E, Hj), Dj = pairMatrix(Hi, E);
-            for (int row = 0; row < 3; row++)
-            {
-                dMi[k].block<6, 1>(6 * row, e) = Di.row(row).transpose();
-                dMj[k].block<6, 1>(6 * row, e) = Dj.row(row).transpose();
-            }
-        }
-    }
-    // C_zeta = Phi diag(C_i) Phi^T (29): blocks (k, l) collect the planes the pairs share.
-    CM = Eigen::MatrixXd::Zero(18 * P, 18 * P);
-    for (int k = 0; k < P; k++)
-        for (int l = 0; l < P; l++)
-        {
-            Eigen::Matrix<double, 18, 18> block = Eigen::Matrix<double, 18, 18>::Zero();
-            const int pk[2] = {pairs[k].first, pairs[k].second};
-            const int pl[2] = {pairs[l].first, pairs[l].second};
-            const Eigen::Matrix<double, 18, 9>* dk[2] = {&dMi[k], &dMj[k]};
-            const Eigen::Matrix<double, 18, 9>* dl[2] = {&dMi[l], &dMj[l]};
-            for (int a = 0; a < 2; a++)
-                for (int b = 0; b < 2; b++)
-                    if (pk[a] == pl[b])
-                        block += *dk[a] * covariances[pk[a]] * dl[b]->transpose();
-            CM.block<18, 18>(18 * k, 18 * l) = block;
-        }
+    Eigen::MatrixXd M(3 * pairs.size(), 6);
+    for (size_t k = 0; k < pairs.size(); k++)
+        M.block<3, 6>(3 * k, 0) =
+            pairMatrix(unvecRowMajor(h[pairs[k].first]), unvecRowMajor(h[pairs[k].second]));
+    return M;
 }
 
 Eigen::Matrix<double, 3, 9> buildS(const Eigen::Matrix<double, 6, 3>& N)
@@ -121,19 +87,13 @@ Eigen::Matrix<double, 3, 9> buildS(const Eigen::Matrix<double, 6, 3>& N)
 
 TranslationEstimate translationFromHomographies(const std::vector<Vector9d>& h,
                                                 const std::vector<Matrix9d>& covariances,
-                                                bool weighted, int maxPlanes)
+                                                int maxPlanes)
 {
     CV_Assert(h.size() >= 3 && h.size() == covariances.size() && maxPlanes >= 3);
-    const std::vector<std::pair<int, int> > pairs = selectPairs(covariances, maxPlanes);
-    Eigen::MatrixXd M, CM;
-    buildM(h, covariances, pairs, M, CM);
-
-    Eigen::Matrix<double, 6, 3> N;
-    if (weighted)
-        N = weightedNullSpace(M, CM, 3, 10).N;
-    else
-        N = Eigen::JacobiSVD<Eigen::MatrixXd>(M, Eigen::ComputeFullV).matrixV().rightCols(3);
-    const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(M).singularValues();
+    const Eigen::MatrixXd M = buildM(h, selectPairs(covariances, maxPlanes));
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svdM(M, Eigen::ComputeFullV);
+    const Eigen::Matrix<double, 6, 3> N = svdM.matrixV().rightCols(3);
+    const Eigen::VectorXd sv = svdM.singularValues();
     Eigen::JacobiSVD<Eigen::Matrix<double, 3, 9> > svdS(buildS(N), Eigen::ComputeFullU);
     TranslationEstimate out;
     out.t = svdS.matrixU().col(2);

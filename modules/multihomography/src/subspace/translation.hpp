@@ -27,11 +27,9 @@ Eigen::Matrix<double, 3, 6> pairMatrix(const Eigen::Matrix3d& Hi, const Eigen::M
 std::vector<std::pair<int, int> > selectPairs(const std::vector<Matrix9d>& covariances,
                                               int maxPlanes);
 
-//! M (4) from the pairs, and the covariance C_zeta = Phi C_eta Phi^T of vec(M^T) (27)-(29)
-//! given the covariances of the homographies (Appendix E).
-void buildM(const std::vector<Vector9d>& h, const std::vector<Matrix9d>& covariances,
-            const std::vector<std::pair<int, int> >& pairs, Eigen::MatrixXd& M,
-            Eigen::MatrixXd& CM);
+//! M (4) from the pairs.
+Eigen::MatrixXd buildM(const std::vector<Vector9d>& h,
+                       const std::vector<std::pair<int, int> >& pairs);
 
 //! S (5): the three null vectors of M arranged as symmetric 3x3 matrices (6), side by side.
 Eigen::Matrix<double, 3, 9> buildS(const Eigen::Matrix<double, 6, 3>& N);
@@ -42,18 +40,17 @@ struct TranslationEstimate
     bool wellConditioned;  //!< rank-3 structure of M and rank-2 structure of S both found
 };
 
-/** t from >= 3 homographies (Sect. 3.2.1): M (4) and its C_M (Appendix E), the null space of
-the C_M-weighted rank-3 approximation of M (Appendix E's objective, minimized on the Grassmann
-manifold as Manton et al.: weighted_low_rank.hpp), S (5) and its left null vector (Appendix C).
-With `weighted` false, the plain SVD null space of M is used. M is built from the pairs of
-selectPairs(covariances, maxPlanes): its weighted null space costs O(C(maxPlanes, 2)^2) memory
-and more time, and the default bound keeps it at 9 x 6 with a 54 x 54 C_M whatever the number of
-planes. This t only starts (8): from 3 planes it is a worse start than from 5 or all, but the
-final estimate is not worse and (8) is 4x faster at 5 planes (test_translation_pairs.cpp). */
+/** t from >= 3 homographies (Sect. 3.2.1): M (4), its null space (the right singular vectors
+of its three least singular values), S (5) and its left null vector (Appendix C). M is built from
+the pairs of selectPairs(covariances, maxPlanes); the covariances only choose the planes. This t
+only starts (8): from 3 planes it is a worse start than from 5 or all, but the final estimate is
+not worse and (8) is 4x faster at 5 planes (test_translation_pairs.cpp). The paper's
+C_M-weighted null space (Appendix E) was measured and not kept: whether converged or not, it
+changed no accuracy figure of SUBSPACE and cost 30 % of its time (doc/method.md, step 4). */
 const int kMaxPlanesInM = 3;
 TranslationEstimate translationFromHomographies(const std::vector<Vector9d>& h,
                                                 const std::vector<Matrix9d>& covariances,
-                                                bool weighted, int maxPlanes = kMaxPlanesInM);
+                                                int maxPlanes = kMaxPlanesInM);
 
 /** The epipole in view 2, t ~ e' with e'^T F = 0, from the fundamental matrix F of all
 correspondences by the 8-point algorithm with rank-2 enforcement (points already jointly
