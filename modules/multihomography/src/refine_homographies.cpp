@@ -131,9 +131,10 @@ bool somePlaneUndetermined(const std::vector<PlanePoints>& planes,
 }
 
 
+// `covariances`: SUBSPACE computes its covariances only for the report.
 MethodResult runMethod(const std::vector<PlanePoints>& planes, const std::vector<PlaneDlt>& dlts,
                        const std::vector<Eigen::Matrix3d>& initial,
-                       const RefineHomographiesParams& params)
+                       const RefineHomographiesParams& params, bool covariances)
 {
     switch (params.method)
     {
@@ -145,7 +146,8 @@ MethodResult runMethod(const std::vector<PlanePoints>& planes, const std::vector
     case REFINE_HOMOGRAPHIES_ML:
         return estimateByRefinement(planes, dlts, initial, params);
     default:  // REFINE_HOMOGRAPHIES_SUBSPACE (validateParams checked the method)
-        return estimateSubspaceMethod(jointProblem(planes, dlts), dlts, initial, params);
+        return estimateSubspaceMethod(jointProblem(planes, dlts), dlts, initial, params,
+                                      covariances);
     }
 }
 
@@ -186,15 +188,12 @@ void writeReport(const MethodResult& r, const ModelTest& test, RefineHomographie
     report.modelTestPValue = test.pValue;
 }
 
-} // namespace
-}} // namespace multihomography::detail
-
-double refineHomographies(InputArrayOfArrays srcPoints, InputArrayOfArrays dstPoints,
-                          OutputArrayOfArrays homographies, RefineHomographiesReport& report,
-                          const RefineHomographiesParams& params, InputArrayOfArrays masks,
-                          InputArrayOfArrays initialHomographies)
+// Both overloads; without a report (null), neither the report nor the covariances are made.
+double refineWithReport(InputArrayOfArrays srcPoints, InputArrayOfArrays dstPoints,
+                        OutputArrayOfArrays homographies, RefineHomographiesReport* report,
+                        const RefineHomographiesParams& params, InputArrayOfArrays masks,
+                        InputArrayOfArrays initialHomographies)
 {
-    using namespace multihomography::detail;
     const std::vector<PlanePoints> planes =
         readPlanes(srcPoints, dstPoints, masks, initialHomographies, params.inlierThreshold);
     const int n = (int)planes.size();
@@ -212,7 +211,7 @@ double refineHomographies(InputArrayOfArrays srcPoints, InputArrayOfArrays dstPo
         (subspaceRuns && (params.initialization & REFINE_HOMOGRAPHIES_INIT_INITIAL) && n >= 3))
         initial = readInitialHomographies(initialHomographies, n);
     const std::vector<PlaneDlt> dlts = perPlaneDlt(planes);
-    MethodResult result = runMethod(planes, dlts, initial, params);
+    MethodResult result = runMethod(planes, dlts, initial, params, report != nullptr);
     if (somePlaneUndetermined(planes, result.sigmas))
         result.status |= REFINE_HOMOGRAPHIES_PLANE_UNDETERMINED;
     const ModelTest test = testModel(params, result.planeConsistency);
@@ -225,12 +224,14 @@ double refineHomographies(InputArrayOfArrays srcPoints, InputArrayOfArrays dstPo
             result.estimates = estimateDltMethod(dlts).estimates;
         }
     }
-    writeReport(result, test, report);
-
-    std::vector<Mat> H(n);
-    report.covariances.resize(n);
+    std::vector<Mat> H(n), covariances(n);
     for (int i = 0; i < n; i++)
-        scaleLikeFindHomography(result.estimates[i], H[i], report.covariances[i]);
+        scaleLikeFindHomography(result.estimates[i], H[i], covariances[i]);
+    if (report)
+    {
+        writeReport(result, test, *report);
+        report->covariances = covariances;
+    }
 
     homographies.create(n, 1, CV_64F);
     for (int i = 0; i < n; i++)
@@ -241,13 +242,24 @@ double refineHomographies(InputArrayOfArrays srcPoints, InputArrayOfArrays dstPo
     return rmsSymmetricTransferError(planes, H);
 }
 
+} // namespace
+}} // namespace multihomography::detail
+
+double refineHomographies(InputArrayOfArrays srcPoints, InputArrayOfArrays dstPoints,
+                          OutputArrayOfArrays homographies, RefineHomographiesReport& report,
+                          const RefineHomographiesParams& params, InputArrayOfArrays masks,
+                          InputArrayOfArrays initialHomographies)
+{
+    return multihomography::detail::refineWithReport(srcPoints, dstPoints, homographies, &report,
+                                                     params, masks, initialHomographies);
+}
+
 double refineHomographies(InputArrayOfArrays srcPoints, InputArrayOfArrays dstPoints,
                           OutputArrayOfArrays homographies,
                           const RefineHomographiesParams& params)
 {
-    RefineHomographiesReport report;
-    return refineHomographies(srcPoints, dstPoints, homographies, report, params, noArray(),
-                              noArray());
+    return multihomography::detail::refineWithReport(srcPoints, dstPoints, homographies, nullptr,
+                                                     params, noArray(), noArray());
 }
 
 } // namespace cv

@@ -35,7 +35,7 @@ NormalEquations linearize(const std::vector<Vector9d>& h, const std::vector<Colu
                           const CoreModel& m)
 {
     const size_t n = h.size();
-    const Matrix93d Ut = translationBasis(m.t);
+    const Eigen::Vector3d& t = m.t;
     NormalEquations ne;
     ne.Agg.setZero();
     ne.bg.setZero();
@@ -44,20 +44,48 @@ NormalEquations linearize(const std::vector<Vector9d>& h, const std::vector<Colu
     ne.bp.resize(n);
     for (size_t i = 0; i < n; i++)
     {
-        Matrix912d Eg;
-        Eg.leftCols<9>() = m.d[i] * Matrix9d::Identity();
-        Eg.rightCols<3>() = planeBasis(m.v[i]);
-        Matrix94d Ep;
-        Ep.col(0) = m.u;
-        Ep.rightCols<3>() = Ut;
-        const Vector9d r = h[i] - modelColumn(m, (int)i);
-        const Eigen::Matrix<double, 12, 9> EgW = Eg.transpose() * w[i].W;
-        const Eigen::Matrix<double, 4, 9> EpW = Ep.transpose() * w[i].W;
-        ne.Agg += EgW * Eg;
-        ne.bg += EgW * r;
-        ne.Agp[i] = EgW * Ep;
-        ne.App[i] = EpW * Ep;
-        ne.bp[i] = EpW * r;
+        // With K = I_3 kron v_i (planeBasis) and U_t = t kron I_3 (translationBasis), the
+        // products with E_g,i = [d_i I_9, K] and E_p,i = [u, U_t] reduce to sums of 3-blocks:
+        // (K^T y)_r = v_i . y_(3r..3r+2) and U_t^T y = sum_r t_r y_(3r..3r+2).
+        const Matrix9d& W = w[i].W;
+        const Eigen::Vector3d& v = m.v[i];
+        const double d = m.d[i];
+        auto Kt = [&](const Vector9d& y) {
+            return Eigen::Vector3d(v.dot(y.segment<3>(0)), v.dot(y.segment<3>(3)),
+                                   v.dot(y.segment<3>(6)));
+        };
+        auto Utt = [&](const Vector9d& y) -> Eigen::Vector3d {
+            return t[0] * y.segment<3>(0) + t[1] * y.segment<3>(3) + t[2] * y.segment<3>(6);
+        };
+        Matrix93d WK, WUt;
+        for (int r = 0; r < 3; r++)
+        {
+            WK.col(r) = W.middleCols<3>(3 * r) * v;
+            WUt.col(r) = t[0] * W.col(r) + t[1] * W.col(3 + r) + t[2] * W.col(6 + r);
+        }
+        const Vector9d Wu = W * m.u, Wr = W * (h[i] - modelColumn(m, (int)i));
+        ne.Agg.topLeftCorner<9, 9>() += d * d * W;
+        ne.Agg.block<9, 3>(0, 9) += d * WK;
+        ne.Agg.block<3, 9>(9, 0) += d * WK.transpose();
+        for (int r = 0; r < 3; r++)
+            ne.Agg.block<3, 1>(9, 9 + r) += Kt(WK.col(r));
+        ne.bg.head<9>() += d * Wr;
+        ne.bg.tail<3>() += Kt(Wr);
+        Matrix124d& Agp = ne.Agp[i];
+        Agp.block<9, 1>(0, 0) = d * Wu;
+        Agp.block<9, 3>(0, 1) = d * WUt;
+        Agp.block<3, 1>(9, 0) = Kt(Wu);
+        Eigen::Matrix4d& App = ne.App[i];
+        App(0, 0) = m.u.dot(Wu);
+        const Eigen::Vector3d UtWu = Utt(Wu);
+        App.block<3, 1>(1, 0) = UtWu;
+        App.block<1, 3>(0, 1) = UtWu.transpose();
+        for (int c = 0; c < 3; c++)
+        {
+            Agp.block<3, 1>(9, 1 + c) = Kt(WUt.col(c));
+            App.block<3, 1>(1, 1 + c) = Utt(WUt.col(c));
+        }
+        ne.bp[i] << m.u.dot(Wr), Utt(Wr);
     }
     return ne;
 }
@@ -82,7 +110,7 @@ CoreModel dampedStep(const NormalEquations& ne, const CoreModel& m, double lambd
     // Adding rho G^T G leaves the solution in the directions the objective sees unchanged and
     // selects the step with G dg = 0 among those that differ by a gauge motion.
     const double rho = std::max(ne.Agg.trace() / 12.0, 1e-300);
-    S += rho * G.transpose() * G;
+    S += rho * G.transpose().lazyProduct(G);
     Vector12d rhs = ne.bg;
     std::vector<Eigen::LDLT<Eigen::Matrix4d> > local(n);
     for (size_t i = 0; i < n; i++)
@@ -91,7 +119,7 @@ CoreModel dampedStep(const NormalEquations& ne, const CoreModel& m, double lambd
         A.diagonal() += lambda * ne.App[i].diagonal();
         A.diagonal().array() += 1e-12 * std::max(ne.App[i].trace(), 1e-300);
         local[i].compute(A);
-        S -= ne.Agp[i] * local[i].solve(ne.Agp[i].transpose());
+        S -= ne.Agp[i].lazyProduct(local[i].solve(ne.Agp[i].transpose()));
         rhs -= ne.Agp[i] * local[i].solve(ne.bp[i]);
     }
     const Vector12d dg = S.ldlt().solve(rhs);

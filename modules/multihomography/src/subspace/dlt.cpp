@@ -55,17 +55,17 @@ Eigen::Matrix<double, 2, 4> dltResidualJacobian(const Eigen::Matrix3d& H,
     return G;
 }
 
-NullVector leastRightSingularVector(const Eigen::MatrixXd& B)
+namespace {
+
+// The null vector, the pseudo-inverse of B^T B on its complement and the conditioning from the
+// singular values s (descending, min(rows, k) of them) and right singular vectors V of B.
+template <typename Values, typename Vectors>
+NullVector nullVectorFrom(const Values& s, const Vectors& V, Eigen::Index ns, Eigen::Index k)
 {
-    const Eigen::Index k = B.cols();
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(B, Eigen::ComputeFullV);
-    const Eigen::VectorXd& s = svd.singularValues();
-    const Eigen::MatrixXd& V = svd.matrixV();
     NullVector out;
-    // JacobiSVD returns min(rows, k) singular values: 4 points (two rows each) give an 8 x 9
-    // matrix and 8 values, none for the null vector (V's last column, singular value 0). With
-    // fewer than k - 1 rows the null space is not one-dimensional: conditioning 0.
-    const Eigen::Index ns = s.size();
+    // B has min(rows, k) singular values: 4 points (two rows each) give an 8 x 9 matrix and
+    // 8 values, none for the null vector (V's last column, singular value 0). With fewer than
+    // k - 1 rows the null space is not one-dimensional: conditioning 0.
     out.x = V.col(k - 1);
     out.normalPinv = Eigen::MatrixXd::Zero(k, k);
     out.conditioning = (k >= 2 && ns >= k - 1 && s[0] > 0) ? s[k - 2] / s[0] : 0.0;
@@ -73,6 +73,38 @@ NullVector leastRightSingularVector(const Eigen::MatrixXd& B)
         if (s[i] > 0)
             out.normalPinv += V.col(i) * V.col(i).transpose() / (s[i] * s[i]);
     return out;
+}
+
+// Through the eigen-decomposition of the k x k normal matrix B^T B, far cheaper than the SVD of
+// B. Its rounding error in the null vector is that of the SVD times (s_0 / s_(k-2))^2, and it
+// resolves singular values only down to about 1e-8 s_0: so the SVD decides whenever B is nearly
+// degenerate (conditioning below 1e-4, where checkPlaneDetermined needs 1e-10) or nearly
+// noise-free (s_(k-1) below 1e-6 s_0, where exact recovery needs the full precision).
+template <int K>
+NullVector leastRightSingularVectorFixed(const Eigen::MatrixXd& B)
+{
+    typedef Eigen::Matrix<double, K, K> MatrixK;
+    const Eigen::SelfAdjointEigenSolver<MatrixK> eig(MatrixK(B.transpose() * B));
+    const Eigen::Matrix<double, K, 1> s =
+        eig.eigenvalues().reverse().cwiseMax(0.0).cwiseSqrt();
+    const MatrixK V = eig.eigenvectors().rowwise().reverse();
+    if (B.rows() >= K && s[K - 2] > 1e-4 * s[0] && s[K - 1] > 1e-6 * s[0])
+        return nullVectorFrom(s, V, K, K);
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(B, Eigen::ComputeFullV);
+    return nullVectorFrom(svd.singularValues(), svd.matrixV(), svd.singularValues().size(), K);
+}
+
+} // namespace
+
+NullVector leastRightSingularVector(const Eigen::MatrixXd& B)
+{
+    if (B.cols() == 9)
+        return leastRightSingularVectorFixed<9>(B);
+    if (B.cols() == 4)
+        return leastRightSingularVectorFixed<4>(B);
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(B, Eigen::ComputeFullV);
+    return nullVectorFrom(svd.singularValues(), svd.matrixV(), svd.singularValues().size(),
+                          B.cols());
 }
 
 DltResult estimateDlt(const PlanePoints& plane)
@@ -86,19 +118,20 @@ DltResult estimateDlt(const PlanePoints& plane)
 Eigen::MatrixXd nullVectorCovariance(const PlanePoints& plane, const Eigen::MatrixXd& U,
                                      const NullVector& null, double sigma, double s, double sp)
 {
-    const Eigen::Index k = U.cols();
     const Vector9d h = U * null.x;
     const Eigen::Matrix3d H = unvecRowMajor(h);
     const Eigen::Vector4d pi(s * s, s * s, sp * sp, sp * sp);
-    Eigen::MatrixXd middle = Eigen::MatrixXd::Zero(k, k);
+    // sum_j B_j^T M_j B_j with B_j = A_j U: the sum over the 9 x 9 A_j^T M_j A_j, then U^T . U.
+    Matrix9d middle9 = Matrix9d::Zero();
     for (int j = 0; j < plane.size(); j++)
     {
-        const Eigen::MatrixXd Bj = dltRows(plane.src.col(j), plane.dst.col(j)) * U;
+        const Eigen::Matrix<double, 2, 9> Aj = dltRows(plane.src.col(j), plane.dst.col(j));
         const Eigen::Matrix<double, 2, 4> G =
             dltResidualJacobian(H, plane.src.col(j), plane.dst.col(j));
         const Eigen::Matrix2d Mj = G * pi.asDiagonal() * G.transpose();
-        middle.noalias() += Bj.transpose() * Mj * Bj;
+        middle9.noalias() += Aj.transpose().lazyProduct(Mj.lazyProduct(Aj));
     }
+    const Eigen::MatrixXd middle = U.transpose() * middle9 * U;
     return sigma * sigma * null.normalPinv * middle * null.normalPinv;
 }
 
@@ -132,14 +165,16 @@ Vector9d sampsonRefinedHomography(const PlanePoints& plane, const Vector9d& h0, 
                 dltResidualJacobian(H, plane.src.col(j), plane.dst.col(j));
             const Eigen::Matrix2d C = G * pi.asDiagonal() * G.transpose();
             if (C.determinant() > 0)
-                N.noalias() += A.transpose() * C.inverse() * A;
+                N.noalias() += A.transpose().lazyProduct(C.inverse().lazyProduct(A));
         }
         Eigen::SelfAdjointEigenSolver<Matrix9d> eig(N);
         const Vector9d next = eig.eigenvectors().col(0);
         const double cost = sampsonSum(plane, unvecRowMajor(next), s, sp);
         if (!(cost < sampson))
             break;
-        const bool done = sampson - cost < 1e-12 * sampson;
+        // The minimum only sets noise levels and consistencies: 1e-8 of it is far below their
+        // sampling error (and each further iteration gains ever less: the convergence is linear).
+        const bool done = sampson - cost < 1e-8 * sampson;
         h = next;
         sampson = cost;
         if (done)

@@ -222,7 +222,7 @@ SubspaceFit fitSubspace(const JointProblem& p, const std::vector<PlaneDlt>& dlts
 // Step 8 and what the report shows of SUBSPACE: each plane's constrained homography with its
 // covariance, or its own DLT when it does not share the motion found.
 MethodResult subspaceResult(const JointProblem& p, const std::vector<PlaneDlt>& dlts,
-                            const SubspaceFit& fit, bool homographies)
+                            const SubspaceFit& fit, JointOutput output)
 {
     const int n = (int)p.h.size();
     MethodResult r;
@@ -235,7 +235,7 @@ MethodResult subspaceResult(const JointProblem& p, const std::vector<PlaneDlt>& 
     r.hasTranslation = true;
     r.t = reportedTranslation(p.f.Tp.inverse() * fit.core.model.t);
     r.core = fit.core;
-    if (!homographies)
+    if (output == JointOutput::SUBSPACE)
         return r;
     const double kThreshold = consistencyThreshold();
     r.estimates.resize(n);
@@ -254,12 +254,14 @@ MethodResult subspaceResult(const JointProblem& p, const std::vector<PlaneDlt>& 
                                      d.frame, Frame::pixels());
             continue;
         }
-        const Eigen::MatrixXd Cx = nullVectorCovariance(d.points, fit.Uown[i], fit.sub[i],
-                                                        p.nl.sigma[i], d.frame.s(),
-                                                        d.frame.sp());
         HomographyEstimate e;
         e.h = fit.U * fit.sub[i].x;
-        e.covariance = fit.U * Cx * fit.U.transpose();
+        e.covariance.setZero();
+        if (output == JointOutput::COVARIANCES)
+            e.covariance = fit.U *
+                           nullVectorCovariance(d.points, fit.Uown[i], fit.sub[i], p.nl.sigma[i],
+                                                d.frame.s(), d.frame.sp()) *
+                           fit.U.transpose();
         r.estimates[i] = inFrame(e, p.f, Frame::pixels());
     }
     return r;
@@ -293,7 +295,7 @@ JointEstimate singleResult(const JointProblem& p, const SingleHomographyTest& si
 
 JointEstimate estimateJointly(const JointProblem& p, const std::vector<PlaneDlt>& dlts,
                               const std::vector<Eigen::Matrix3d>& initialHomographies,
-                              const RefineHomographiesParams& params, bool homographies)
+                              const RefineHomographiesParams& params, JointOutput output)
 {
     // Step 3 (ours): one homography for every plane? Kept against separate homographies, it is
     // tested again against the shared motion found by (8), a nested alternative with far fewer
@@ -306,15 +308,17 @@ JointEstimate estimateJointly(const JointProblem& p, const std::vector<PlaneDlt>
     if (singleCandidate && single.keptAgainstSharedMotion(fit.consistency))
         return singleResult(p, single);
     JointEstimate j;
-    j.result = subspaceResult(p, dlts, fit, homographies);
+    j.result = subspaceResult(p, dlts, fit, output);
     return j;
 }
 
 MethodResult estimateSubspaceMethod(const JointProblem& p, const std::vector<PlaneDlt>& dlts,
                                    const std::vector<Eigen::Matrix3d>& initialHomographies,
-                                   const RefineHomographiesParams& params)
+                                   const RefineHomographiesParams& params, bool covariances)
 {
-    JointEstimate j = estimateJointly(p, dlts, initialHomographies, params, true);
+    JointEstimate j =
+        estimateJointly(p, dlts, initialHomographies, params,
+                        covariances ? JointOutput::COVARIANCES : JointOutput::HOMOGRAPHIES);
     if (j.single)
         j.result.status |= REFINE_HOMOGRAPHIES_SINGLE_HOMOGRAPHY;
     return j.result;

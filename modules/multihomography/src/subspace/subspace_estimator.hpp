@@ -40,20 +40,28 @@ struct JointEstimate
     Vector9d singleH = Vector9d::Zero();  // that homography in the joint frame
 };
 
+//! What estimateJointly computes after (8): nothing more (BUNDLE and ML start from the
+//! solutions of (8)), the homographies, or the homographies and their covariances (the report).
+enum class JointOutput
+{
+    SUBSPACE,
+    HOMOGRAPHIES,
+    COVARIANCES
+};
+
 /** Steps 3 to 8 (doc/method.md) from the joint problem: the single-homography test, the Core
-problem (8) from every initialization with the consistency reweighting, and, when `homographies`,
-the subspace-constrained DLT (15)-(16) of every plane with its covariance (BUNDLE and ML, which
-start from the solutions of (8), do not need them). `initialHomographies` (pixels) give the
-INIT_INITIAL start; empty when not used. */
+problem (8) from every initialization with the consistency reweighting, and, as `output` asks,
+the subspace-constrained DLT (15)-(16) of every plane and its covariance (zero when not asked
+for). `initialHomographies` (pixels) give the INIT_INITIAL start; empty when not used. */
 JointEstimate estimateJointly(const JointProblem& p, const std::vector<PlaneDlt>& dlts,
                               const std::vector<Eigen::Matrix3d>& initialHomographies,
-                              const RefineHomographiesParams& params, bool homographies);
+                              const RefineHomographiesParams& params, JointOutput output);
 
-//! The SUBSPACE method: estimateJointly with the homographies, SINGLE_HOMOGRAPHY in the status
-//! when one homography is returned for all planes.
+//! The SUBSPACE method: estimateJointly with the homographies (and, when `covariances`, their
+//! covariances), SINGLE_HOMOGRAPHY in the status when one homography is returned for all planes.
 MethodResult estimateSubspaceMethod(const JointProblem& p, const std::vector<PlaneDlt>& dlts,
                                    const std::vector<Eigen::Matrix3d>& initialHomographies,
-                                   const RefineHomographiesParams& params);
+                                   const RefineHomographiesParams& params, bool covariances);
 
 //! RANK4: the homographies projected on the span of their 4 leading left singular vectors
 //! (Shashua & Avidan), or one homography for all planes when step 3's first test keeps it.
