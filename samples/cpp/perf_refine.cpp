@@ -10,7 +10,9 @@
 //   (1) SUBSPACE at least 10x faster than BUNDLE from DLT at n = 3, 20 points;
 //   (2) SUBSPACE's time growing at most linearly in n;
 //   (3) BUNDLE from SUBSPACE needing fewer iterations than BUNDLE from DLT.
-// Prints figures only; asserts nothing (speed is not tested). A variant that raises
+// Times are of the overload without a report (what a caller who only wants the homographies
+// pays; the report adds the covariances); iterations and status come from one more, untimed call
+// with the report. Prints figures only; asserts nothing (speed is not tested). A variant that raises
 // cv::Exception (e.g. a method not implemented yet) is shown as n/a. It lives with the samples,
 // not in modules/multihomography/perf/, which OpenCV's build would compile as a ts perf test.
 //
@@ -122,8 +124,10 @@ Run runVariant(const Variant& v, const Scene& sc)
         for (size_t k = 0; k < sc.src.size(); k++)
             H.push_back(findHomography(sc.src[k], sc.dst[k], 0));
     else
-        refineHomographies(sc.src, sc.dst, H, report, params);
+        refineHomographies(sc.src, sc.dst, H, params);
     const double ms = 1e3 * secondsSince(t0);
+    if (v.method >= 0)
+        refineHomographies(sc.src, sc.dst, H, report, params);
     const double its = v.its == ITS_SOLVER       ? report.iterations
                        : v.its == ITS_REFINEMENT ? report.refinementIterations
                                                  : kNaN;

@@ -63,17 +63,16 @@ Eigen::Vector3d spreadDirection(int k)
     return Eigen::Vector3d(r * std::cos(phi), r * std::sin(phi), z);
 }
 
-// Core problem (8) from every available initialization; the lower objective wins. `epipole` is
+// Core problem (8) from every available initialization; the lower objective wins. `w` are the
+// column weights of (8); `cov` (from which they come) chooses the planes of M. `epipole` is
 // null when that initialization is not wanted or not available; it does not depend on the
 // weights, so the caller computes it once for all reweighting rounds. Status bits go to `status`.
 CoreOutcome solveCore(const std::vector<Vector9d>& h, const std::vector<Matrix9d>& cov,
-                      const Eigen::Vector3d* epipole, const Eigen::Vector3d* initialT,
-                      const RefineHomographiesParams& params, int& status)
+                      const std::vector<ColumnWeight>& w, const Eigen::Vector3d* epipole,
+                      const Eigen::Vector3d* initialT, const RefineHomographiesParams& params,
+                      int& status)
 {
     const int n = (int)h.size();
-    std::vector<ColumnWeight> w(n);
-    for (int i = 0; i < n; i++)
-        w[i] = params.weighted ? columnWeight(h[i], cov[i]) : identityWeight();
 
     // Steps 2b-2d, and the second initialization.
     std::vector<std::pair<int, Eigen::Vector3d> > starts;
@@ -193,9 +192,12 @@ SubspaceFit fitSubspace(const JointProblem& p, const std::vector<PlaneDlt>& dlts
     fit.sub.resize(n);
     fit.hOwn.resize(n);
     fit.consistency.assign(n, 0.0);
+    std::vector<ColumnWeight> w(n);
+    for (int i = 0; i < n; i++)
+        w[i] = params.weighted ? columnWeight(p.h[i], cov[i]) : identityWeight();
     for (int round = 0;; round++)
     {
-        fit.core = solveCore(p.h, cov, haveEpipole ? &epipole : nullptr,
+        fit.core = solveCore(p.h, cov, w, haveEpipole ? &epipole : nullptr,
                              initialHomographies.empty() ? nullptr : &initialT, params,
                              fit.status);
         fit.U = subspaceBasis(fit.core.model);
@@ -214,7 +216,16 @@ SubspaceFit fitSubspace(const JointProblem& p, const std::vector<PlaneDlt>& dlts
         fit.status |= REFINE_HOMOGRAPHIES_PLANES_REWEIGHTED;
         for (int i = 0; i < n; i++)
             if (fit.consistency[i] > kThreshold)
-                cov[i] *= fit.consistency[i] / kExpected;
+            {
+                // The weight of a covariance scaled by f is the weight scaled by 1 / f.
+                const double f = fit.consistency[i] / kExpected;
+                cov[i] *= f;
+                if (params.weighted)
+                {
+                    w[i].W /= f;
+                    w[i].L /= std::sqrt(f);
+                }
+            }
     }
     return fit;
 }
