@@ -7,6 +7,7 @@
 
 #include "precomp.hpp"
 #include "subspace/translation.hpp"
+#include "subspace/dlt.hpp"
 
 #include <Eigen/SVD>
 #include <algorithm>
@@ -116,11 +117,11 @@ bool epipoleFromFundamental(const PlanePoints& all, Eigen::Vector3d& t)
         for (int r = 0; r < 3; r++)
             A.block<1, 3>(j, 3 * r) = (r < 2 ? all.dst(r, j) : 1.0) *
                                       all.src.col(j).homogeneous().transpose();
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullV);
-    const Eigen::VectorXd s = svd.singularValues();
-    if (!(s[0] > 0) || s[7] < 1e-8 * s[0])
+    // f: the least right singular vector; its conditioning is s_7 / s_0 (0 when s_0 = 0).
+    const NullVector null = leastRightSingularVector(A);
+    if (!(null.conditioning >= 1e-8))
         return false;
-    const Vector9d f = svd.matrixV().col(8);
+    const Vector9d f = null.x;
     const Eigen::Matrix3d F = unvecRowMajor(f);
     // The left null vector of F is the epipole of view 2; it is also the left null vector of
     // its rank-2 projection.
