@@ -43,18 +43,20 @@ namespace multihomography { namespace detail {
 namespace {
 
 // Scaled like findHomography (h33 = 1 unless h33 is tiny, then unit Frobenius norm), with the
-// Jacobian of the scaling applied to the covariance.
-void scaleLikeFindHomography(const HomographyEstimate& e, Mat& H, Mat& C)
+// Jacobian of the scaling applied to the covariance when C is given.
+void scaleLikeFindHomography(const HomographyEstimate& e, Mat& H, Mat* C)
 {
     const double scale = findHomographyScale(e.h);
     const Vector9d out = e.h / scale;
+    const Eigen::Matrix3d Hout = unvecRowMajor(out);
+    eigen2cv(Hout, H);
+    if (!C)
+        return;
     Matrix9d J = Matrix9d::Identity();
     if (scale != 1.0)
         J = (Matrix9d::Identity() - out * Vector9d::Unit(8).transpose()) / scale;
-    const Eigen::Matrix3d Hout = unvecRowMajor(out);
-    eigen2cv(Hout, H);
     const Matrix9d Cout = J * e.covariance * J.transpose();
-    eigen2cv(Cout, C);
+    eigen2cv(Cout, *C);
 }
 
 double rmsSymmetricTransferError(const std::vector<PlanePoints>& planes,
@@ -224,14 +226,14 @@ double refineWithReport(InputArrayOfArrays srcPoints, InputArrayOfArrays dstPoin
             result.estimates = estimateDltMethod(dlts).estimates;
         }
     }
-    std::vector<Mat> H(n), covariances(n);
-    for (int i = 0; i < n; i++)
-        scaleLikeFindHomography(result.estimates[i], H[i], covariances[i]);
     if (report)
-    {
         writeReport(result, test, *report);
-        report->covariances = covariances;
-    }
+    std::vector<Mat> H(n);
+    if (report)
+        report->covariances.resize(n);
+    for (int i = 0; i < n; i++)
+        scaleLikeFindHomography(result.estimates[i], H[i],
+                                report ? &report->covariances[i] : nullptr);
 
     homographies.create(n, 1, CV_64F);
     for (int i = 0; i < n; i++)

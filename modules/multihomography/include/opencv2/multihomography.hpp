@@ -84,8 +84,7 @@ enum RefineHomographiesStart
     //! From the SUBSPACE estimate (the paper's BA-pro; the default).
     REFINE_HOMOGRAPHIES_START_SUBSPACE = 0,
     //! From the independent normalized DLT homographies (BA-DLT): the motion closest to them
-    //! for t from their \f$M\f$ and for t the epipole, both refined, the
-    //! lower objective kept.
+    //! for t from their \f$M\f$ and for t the epipole, both refined, the lower objective kept.
     REFINE_HOMOGRAPHIES_START_DLT = 1,
     //! From the caller's `initialHomographies` (the report overload of refineHomographies; e.g.
     //! RANSAC results or, in experiments, the ground truth: BA-GT).
@@ -104,8 +103,8 @@ enum RefineHomographiesInitialization
     //! Run both and keep the result with the lower objective (8) (the default, with
     //! REFINE_HOMOGRAPHIES_INIT_SPREAD).
     REFINE_HOMOGRAPHIES_INIT_BOTH = 3,
-    //! \f$t\f$ from the caller's `initialHomographies` (the null space of their \f$M\f$, not
-    //! covariances); needs \f$n \ge 3\f$. Meant for studies with the ground truth (Sect. 5.1.3 of
+    //! \f$t\f$ from the caller's `initialHomographies` (the null space of their \f$M\f$);
+    //! needs \f$n \ge 3\f$. Meant for studies with the ground truth (Sect. 5.1.3 of
     //! @cite ChenSuter2009: the minimum of (8) reached from the true \f$t\f$ stands for the
     //! global one); combined with the other bits, the lowest objective (8) wins.
     REFINE_HOMOGRAPHIES_INIT_INITIAL = 4,
@@ -331,7 +330,7 @@ The SUBSPACE method (the default) follows Sect. 4.2 of @cite ChenSuter2009:
    well conditioned, then expressed in the joint frame), its first-order covariance and noise
    level @cite ChenSuter2009JMIV;
 3. the translation \f$t\f$ from the homographies (Sect. 3.2.1: \f$M\f$ of Appendix A from the
-   pairs of at most 5 planes, those with the smallest covariance, so that its size stays bounded;
+   pairs of at most 3 planes, those with the smallest covariance, so that its size stays bounded;
    its null space, from the SVD) and/or the epipole of the fundamental matrix;
 4. minimization of (8) from each initialization, keeping the lower objective;
 5. DLT of every plane constrained to the subspace \f$[u, U_t]\f$ (15)-(16), denormalization (14).

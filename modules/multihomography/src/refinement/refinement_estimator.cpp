@@ -95,7 +95,8 @@ Starts refinementStarts(const std::vector<PlanePoints>& pixelPlanes,
     {
         const JointProblem p = jointProblem(pixelPlanes, dlts);
         s.joint = p;
-        const JointEstimate j = estimateJointly(p, dlts, initialHomographies, params, JointOutput::SUBSPACE);
+        const JointEstimate j =
+            estimateJointly(p, dlts, initialHomographies, params, JointOutput::SUBSPACE);
         s.base = j.result;
         if (!j.single)
         {
