@@ -45,8 +45,8 @@ of its three least singular values), S (5) and its left null vector (Appendix C)
 the pairs of selectPairs(covariances, maxPlanes); the covariances only choose the planes. This t
 only starts (8): from 3 planes it is a worse start than from 5 or all, but the final estimate is
 not worse and (8) is 4x faster at 5 planes (test_translation_pairs.cpp). The paper's
-C_M-weighted null space (Appendix E) was measured and not kept: whether converged or not, it
-changed no accuracy figure of SUBSPACE and cost 30 % of its time (doc/method.md, step 4). */
+C_M-weighted null space (Appendix E) was measured and not kept: it moved SUBSPACE's errors by
+0.2 % or less on balance, in both directions, and cost 30 % of its time (doc/method.md, step 4). */
 const int kMaxPlanesInM = 3;
 TranslationEstimate translationFromHomographies(const std::vector<Vector9d>& h,
                                                 const std::vector<Matrix9d>& covariances,
