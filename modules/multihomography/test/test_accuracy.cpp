@@ -455,24 +455,25 @@ TEST(MultiHomography_SubspaceStarts, spread_starts_lower_the_mean_error)
 }
 
 // Met (60 seeded scenes each, issue 14's bounds; SUBSPACE mean / BA-GT-0 mean): 3 planes sigma 1
-// r 1 (1.0008x), 2 planes sigma 1 (0.9895x), 4 planes sigma 1 (1.0048x), 3 planes sigma 2.5 r 1
-// (1.0150x; 1.060x while SINGLE_HOMOGRAPHY was decided against separate homographies only,
-// doc/method.md "Step 3").
+// r 1 (0.9992x), r 3 (1.0082x; 1.0128x without the transfer step of doc/method.md, "Step 9"),
+// 2 planes sigma 1 (0.9895x), 4 planes sigma 1 (1.0034x), 5 planes sigma 1 (1.0043x; 1.0138x
+// without the transfer step), 3 planes sigma 2.5 r 1 (1.0065x; 1.0150x without it, 1.060x
+// while SINGLE_HOMOGRAPHY was decided against separate homographies only, "Step 3").
 INSTANTIATE_TEST_CASE_P(Configurations, MultiHomography_SubspaceVsTruth, ::testing::Values(
     SubspaceVsTruthCase{3, 1.0, 1.0, 60, 0.01}, SubspaceVsTruthCase{2, 1.0, 1.0, 60, 0.01},
-    SubspaceVsTruthCase{4, 1.0, 1.0, 60, 0.01}, SubspaceVsTruthCase{3, 2.5, 1.0, 60, 0.02}));
+    SubspaceVsTruthCase{4, 1.0, 1.0, 60, 0.01}, SubspaceVsTruthCase{3, 2.5, 1.0, 60, 0.02},
+    SubspaceVsTruthCase{3, 1.0, 3.0, 60, 0.01}, SubspaceVsTruthCase{5, 1.0, 1.0, 60, 0.01}));
 
 // NOT met, kept at the issue's bounds and disabled (run them with
-// --gtest_also_run_disabled_tests). Measured on these seeds: 3 planes sigma 1 r 3: 1.0128x,
-// r 5: 1.0179x; sigma 2.5 r 5: 1.2708x, with 29 of 60 scenes left out; 5 planes sigma 1:
-// 1.0123x (1.0084x without the spread starts of (8), which win on seed 58 with a lower
-// objective and a larger error). The means are pulled by a few scenes whose minimum of (8) is
-// far from BA-GT-0's (doc/method.md, "The departures measured"). 8 planes x 20 points:
+// --gtest_also_run_disabled_tests). Measured on these seeds: 3 planes sigma 1 r 5: 1.0121x
+// (1.0179x without the transfer step); sigma 2.5 r 5: 1.0537x (1.2947x without), with 29 of
+// 60 scenes left out. BUNDLE itself, from the same starts, is 1.029x at sigma 1 r 5 on seeds
+// 1000-1099: BA-GT-0 starts at the truth, and on a few scenes (18) has a lower minimum near it
+// than the one reached from the data (doc/method.md, "Step 9"). 8 planes x 20 points:
 // generateSyntheticScene cannot place them with its default parameters (seed 0), so that
 // configuration is not run.
 INSTANTIATE_TEST_CASE_P(DISABLED_NotMet, MultiHomography_SubspaceVsTruth, ::testing::Values(
-    SubspaceVsTruthCase{3, 1.0, 3.0, 60, 0.01}, SubspaceVsTruthCase{3, 1.0, 5.0, 60, 0.01},
-    SubspaceVsTruthCase{3, 2.5, 5.0, 60, 0.02}, SubspaceVsTruthCase{5, 1.0, 1.0, 60, 0.01}));
+    SubspaceVsTruthCase{3, 1.0, 5.0, 60, 0.01}, SubspaceVsTruthCase{3, 2.5, 5.0, 60, 0.02}));
 
 } // namespace
 

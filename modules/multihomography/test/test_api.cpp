@@ -594,9 +594,10 @@ TEST(MultiHomography_Api, similarity_covariance)
             std::vector<Mat> expected;
             for (const Mat& H : a.H)
                 expected.push_back(S2 * H * S1.inv());
-            // The solvers stop on an absolute change of their objective (1e-10), which bounds
-            // how closely two equivalent problems agree.
-            EXPECT_LT(relativeDifference(b.H, expected), 1e-6);
+            // The solvers stop on a change of their objective (1e-10 absolute; 1e-6 relative in
+            // the passes of SUBSPACE's transfer step), which bounds how closely two equivalent
+            // problems agree.
+            EXPECT_LT(relativeDifference(b.H, expected), 1e-5);
             EXPECT_EQ(a.report.status, b.report.status);
             ASSERT_EQ(a.report.t.empty(), b.report.t.empty());
             if (!a.report.t.empty())

@@ -17,7 +17,9 @@
 #include "subspace/degeneracy.hpp"
 #include "subspace/dlt.hpp"
 #include "subspace/normalization.hpp"
+#include "subspace/transfer_step.hpp"
 #include "subspace/translation.hpp"
+#include "refinement/cost_transfer.hpp"
 
 #include <random>
 
@@ -96,6 +98,77 @@ TEST(MultiHomography_Numerics, dlt_residual_jacobian_matches_finite_differences)
                  dltRows(em.head<2>(), em.tail<2>()) * vecRowMajor(H)) / (2 * step);
             EXPECT_LT((fd - J.col(c)).norm(), 1e-8 * (1 + fd.norm()));
         }
+    }
+}
+
+// The transfer step's linearization of (18) against finite differences of the residuals
+// (SymmetricTransferCost), on noisy planes of the generator's scenes about a perturbed truth:
+// the information J^T J, the Gauss-Newton target h - (J^T J)^+ J^T r, and J h = 0.
+TEST(MultiHomography_Numerics, transfer_linearization_matches_finite_differences)
+{
+    std::mt19937 rng(11);
+    std::normal_distribution<double> g;
+    for (int seed = 0; seed < 5; seed++)
+    {
+        const CleanScene sc = cleanScene(seed);
+        for (size_t k = 0; k < sc.planes.size(); k++)
+        {
+            PlanePoints plane = sc.planes[k];
+            const double sigma = 1e-3;  // noise of the normalized coordinates
+            for (int j = 0; j < plane.size(); j++)
+            {
+                plane.src.col(j) += sigma * Eigen::Vector2d(g(rng), g(rng));
+                plane.dst.col(j) += sigma * Eigen::Vector2d(g(rng), g(rng));
+            }
+            Vector9d h = sc.h[k];
+            for (int c = 0; c < 9; c++)
+                h[c] += 1e-3 * g(rng);
+            h.normalize();
+            const double s = 0.01, sp = 0.02, pixelSigma = 0.5;
+            const LinearizedTransfer lt = linearizeTransfer(plane, h, pixelSigma, s, sp);
+            ASSERT_TRUE(lt.ok);
+            auto residuals = [&](const Vector9d& x) {
+                Eigen::VectorXd r(4 * plane.size());
+                for (int j = 0; j < plane.size(); j++)
+                {
+                    const SymmetricTransferCost cost(plane.src.col(j), plane.dst.col(j),
+                                                     1 / (s * pixelSigma), 1 / (sp * pixelSigma));
+                    cost(x.data(), r.data() + 4 * j);
+                }
+                return r;
+            };
+            Eigen::MatrixXd J(4 * plane.size(), 9);
+            const double step = 1e-7;
+            for (int c = 0; c < 9; c++)
+            {
+                Vector9d hp = h, hm = h;
+                hp[c] += step;
+                hm[c] -= step;
+                J.col(c) = (residuals(hp) - residuals(hm)) / (2 * step);
+            }
+            const Matrix9d N = J.transpose() * J;
+            EXPECT_LT((lt.information - N).norm(), 1e-5 * N.norm());
+            EXPECT_LT((J * h).norm(), 1e-5 * J.norm());
+            const Eigen::JacobiSVD<Matrix9d> svd(N, Eigen::ComputeFullU | Eigen::ComputeFullV);
+            Matrix9d Np = Matrix9d::Zero();
+            for (int c = 0; c < 8; c++)
+                Np += svd.matrixV().col(c) * svd.matrixU().col(c).transpose() /
+                      svd.singularValues()[c];
+            const Vector9d target = (h - Np * J.transpose() * residuals(h)).normalized();
+            EXPECT_LT((lt.target - target).norm(), 1e-6);
+        }
+    }
+}
+
+// At noise-free points and the true homography the residuals vanish: the target is the truth.
+TEST(MultiHomography_Numerics, transfer_linearization_is_exact_without_noise)
+{
+    const CleanScene sc = cleanScene(3);
+    for (size_t k = 0; k < sc.planes.size(); k++)
+    {
+        const LinearizedTransfer lt = linearizeTransfer(sc.planes[k], sc.h[k], 1.0, 0.01, 0.01);
+        ASSERT_TRUE(lt.ok);
+        EXPECT_LT(std::min((lt.target - sc.h[k]).norm(), (lt.target + sc.h[k]).norm()), 1e-10);
     }
 }
 
@@ -243,11 +316,11 @@ TEST(MultiHomography_Numerics, column_weight_pins_the_scale)
     const CoreProblem pb = randomCoreProblem(2, 1, 0.0);
     const Vector9d& h = pb.h[0];
     const Matrix9d& W = pb.w[0].W;
-    // h is an eigenvector of W (the pinned scale), and W = L L^T.
+    // h is an eigenvector of W (the pinned scale), and W is positive definite.
     const Vector9d Wh = W * h;
     EXPECT_LT((Wh - h.dot(Wh) * h).norm(), 1e-9 * Wh.norm());
     EXPECT_GT(h.dot(Wh), 0);
-    EXPECT_LT((pb.w[0].L * pb.w[0].L.transpose() - W).norm(), 1e-9 * W.norm());
+    EXPECT_GT(Eigen::SelfAdjointEigenSolver<Matrix9d>(W).eigenvalues()[0], 0);
     // The trivial model costs something: u = 0, v = 0 leaves the residual h.
     EXPECT_GT(h.dot(Wh), 1e-3 * W.trace());
 }

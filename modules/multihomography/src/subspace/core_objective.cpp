@@ -14,31 +14,32 @@ namespace cv { namespace multihomography { namespace detail {
 
 ColumnWeight columnWeight(const Vector9d& h, const Matrix9d& covariance)
 {
-    // W = C^+ + (tr(C^+) / 8) h h^T, built from the eigenvectors of C orthogonal to h.
+    // C^+ from the eigenvectors of C orthogonal to h (the smallest eigenvalue belongs to h),
+    // eigenvalues floored at 1e-12 of the largest.
     const Vector9d hn = h.normalized();
     const Matrix9d P = Matrix9d::Identity() - hn * hn.transpose();
     Eigen::SelfAdjointEigenSolver<Matrix9d> eig(P * covariance * P);
     const Eigen::Matrix<double, 9, 1> lambda = eig.eigenvalues();
     const Matrix9d& E = eig.eigenvectors();
     const double lmax = std::max(lambda[8], 1e-300);
-    // Columns of L: e_k / sqrt(lambda_k) for the 8 eigenvectors orthogonal to h (the smallest
-    // eigenvalue belongs to h), and sqrt(w) h.
-    ColumnWeight out;
-    double traceInv = 0;
-    int col = 0;
-    for (int k = 0; k < 9; k++)
+    Matrix9d information = Matrix9d::Zero();
+    int used = 0;
+    for (int k = 0; k < 9 && used < 8; k++)
     {
         const Vector9d e = E.col(k);
         if (k == 0 && std::abs(e.dot(hn)) > 0.5)
             continue;
-        if (col == 8)
-            break;
-        const double lk = std::max(lambda[k], 1e-12 * lmax);
-        out.L.col(col++) = e / std::sqrt(lk);
-        traceInv += 1.0 / lk;
+        information.noalias() += e * e.transpose() / std::max(lambda[k], 1e-12 * lmax);
+        used++;
     }
-    out.L.col(8) = std::sqrt(traceInv / 8.0) * hn;
-    out.W = out.L * out.L.transpose();
+    return informationWeight(hn, information);
+}
+
+ColumnWeight informationWeight(const Vector9d& h, const Matrix9d& information)
+{
+    const Vector9d hn = h.normalized();
+    ColumnWeight out;
+    out.W = information + (information.trace() / 8.0) * hn * hn.transpose();
     return out;
 }
 
@@ -46,7 +47,6 @@ ColumnWeight identityWeight()
 {
     ColumnWeight out;
     out.W.setIdentity();
-    out.L.setIdentity();
     return out;
 }
 

@@ -21,14 +21,15 @@ column's scale by adding that direction back with the mean of the other eigenval
 \f[ W_i = C_i^+ + \frac{tr(C_i^+)}{8}\, h_i h_i^T . \f]
 Since the model of each column is closed under scaling (d_i and v_i absorb it), at the optimum
 the residual along h_i is second order, so the added term fixes the scale without biasing the
-subspace; its magnitude only keeps the problem well conditioned. `L` is a square root,
-W = L L^T, used to whiten residuals. Unweighted: W = I. */
+subspace; its magnitude only keeps the problem well conditioned. Unweighted: W = I. */
 struct ColumnWeight
 {
     Matrix9d W;
-    Matrix9d L;
 };
 ColumnWeight columnWeight(const Vector9d& h, const Matrix9d& covariance);
+//! The same weight from the information \f$N = C^+\f$ (symmetric, positive semidefinite,
+//! \f$N h = 0\f$) given directly: \f$W = N + (tr(N) / 8)\, h h^T\f$.
+ColumnWeight informationWeight(const Vector9d& h, const Matrix9d& information);
 ColumnWeight identityWeight();
 
 //! The unknowns of (8): H ~ u d^T + f^-1(t v^T), i.e. column i is u d_i + (t kron I_3) v_i.

@@ -11,6 +11,7 @@
 #include "input_validation.hpp"
 #include "subspace/degeneracy.hpp"
 #include "subspace/subspace_dlt.hpp"
+#include "subspace/transfer_step.hpp"
 #include "subspace/translation.hpp"
 
 #include <Eigen/SVD>
@@ -140,22 +141,95 @@ CoreOutcome solveCore(const std::vector<Vector9d>& h, const std::vector<Matrix9d
     return out;
 }
 
-// Steps 4 to 7: (8) from the DLTs, each plane's constrained homography and its consistency; the
-// covariances of inconsistent planes inflated and (8) solved again.
+// Steps 4 to 8: (8) from the DLTs, each plane's constrained homography and its consistency; the
+// covariances of inconsistent planes inflated and (8) solved again; then the transfer step.
 struct SubspaceFit
 {
     CoreOutcome core;
     Matrix94d U;
     std::vector<Eigen::MatrixXd> Uown;  // U in each plane's own frame
-    std::vector<NullVector> sub;        // the constrained DLT of each plane, h = Uown x
+    std::vector<Eigen::VectorXd> x;     // each plane's homography in the subspace: h = U x
+    std::vector<NullVector> sub;        // the constrained DLT of each plane (no transfer step)
     std::vector<Vector9d> hOwn;         // the constrained homographies in the planes' frames
     std::vector<double> consistency;
+    bool transferred = false;           // x from the transfer step, not the constrained DLT
     int status = REFINE_HOMOGRAPHIES_OK;
 };
 
+// Step 7 for the model of fit.core: the subspace, and each plane's homography in it, with its
+// consistency. Before the transfer step that homography is the constrained DLT (15)-(16) in
+// the plane's own frame; after it, the model's column (the minimum of (18) to first order).
+void constrainPlanes(SubspaceFit& fit, const JointProblem& p, const std::vector<PlaneDlt>& dlts)
+{
+    fit.U = subspaceBasis(fit.core.model);
+    for (size_t i = 0; i < dlts.size(); i++)
+    {
+        const PlaneDlt& d = dlts[i];
+        fit.Uown[i] = frameChange(p.f, d.frame) * fit.U;
+        if (fit.transferred)
+        {
+            fit.x[i] = (fit.U.transpose() * modelColumn(fit.core.model, (int)i)).normalized();
+        }
+        else
+        {
+            fit.sub[i] = subspaceConstrainedDlt(d.points, fit.Uown[i]);
+            fit.x[i] = fit.sub[i].x;
+        }
+        fit.hOwn[i] = fit.Uown[i] * fit.x[i];
+        fit.consistency[i] = planeConsistency(d, fit.hOwn[i], p.nl.weightSigma[i]);
+    }
+}
+
+// The transfer step (ours, doc/method.md "Step 9"): (8) again, each column now the symmetric
+// transfer error (18) of its plane to second order about its homography in the subspace
+// (linearizeTransfer), weighted down as step 8 left it, and minimized from the model found.
+// Each pass is one Gauss-Newton step of (18) in the unknowns of (8). A plane that cannot be
+// linearized ends the step with the last model.
+const int kTransferPasses = 2;
+const double kPassTolerance = 1e-6;
+
+void transferStep(SubspaceFit& fit, const JointProblem& p, const std::vector<PlaneDlt>& dlts,
+                  const std::vector<double>& inflation, const RefineHomographiesParams& params)
+{
+    const int n = (int)dlts.size();
+    const TermCriteria& c = params.criteria;
+    const int maxIt = (c.type & TermCriteria::COUNT) ? c.maxCount : 10000;
+    const double eps = (c.type & TermCriteria::EPS) ? c.epsilon : 0.0;
+    for (int pass = 0; pass < kTransferPasses; pass++)
+    {
+        std::vector<Vector9d> h(n);
+        std::vector<ColumnWeight> w(n);
+        for (int i = 0; i < n; i++)
+        {
+            const PlaneDlt& d = dlts[i];
+            const LinearizedTransfer lt = linearizeTransfer(d.points, fit.hOwn[i],
+                                                            p.nl.weightSigma[i], d.frame.s(),
+                                                            d.frame.sp());
+            if (!lt.ok)
+                return;
+            // To the joint frame: h = K h_own / |K h_own| moves by (I - h h^T) K / |K h_own|,
+            // so the information there is |K h_own|^2 K^-T N K^-1 (N h_own = 0).
+            const Matrix9d K = frameChange(d.frame, p.f);
+            const Matrix9d Kinv = frameChange(p.f, d.frame);
+            const double scale = (K * fit.hOwn[i].normalized()).norm();
+            h[i] = (K * lt.target).normalized();
+            // The sign of the model's column, from which the minimization starts.
+            if (h[i].dot(modelColumn(fit.core.model, i)) < 0)
+                h[i] = -h[i];
+            w[i] = informationWeight(h[i], (scale * scale / inflation[i]) * Kinv.transpose() *
+                                               lt.information * Kinv);
+        }
+        // A pass is itself one step of an iteration: (8) to 1e-6 of its value is enough.
+        const double passEps = std::max(eps, kPassTolerance * coreObjective(h, w, fit.core.model));
+        fit.core.model = solveCoreLM(h, w, fit.core.model, maxIt, passEps).model;
+        fit.transferred = true;
+        constrainPlanes(fit, p, dlts);
+    }
+}
+
 SubspaceFit fitSubspace(const JointProblem& p, const std::vector<PlaneDlt>& dlts,
                         const std::vector<Eigen::Matrix3d>& initialHomographies,
-                        const RefineHomographiesParams& params)
+                        const RefineHomographiesParams& params, bool withTransferStep)
 {
     const int n = (int)p.h.size();
     std::vector<Matrix9d> cov = p.cov;
@@ -190,9 +264,11 @@ SubspaceFit fitSubspace(const JointProblem& p, const std::vector<PlaneDlt>& dlts
     }
     fit.Uown.resize(n);
     fit.sub.resize(n);
+    fit.x.resize(n);
     fit.hOwn.resize(n);
     fit.consistency.assign(n, 0.0);
     std::vector<ColumnWeight> w(n);
+    std::vector<double> inflation(n, 1.0);
     for (int i = 0; i < n; i++)
         w[i] = params.weighted ? columnWeight(p.h[i], cov[i]) : identityWeight();
     for (int round = 0;; round++)
@@ -200,17 +276,8 @@ SubspaceFit fitSubspace(const JointProblem& p, const std::vector<PlaneDlt>& dlts
         fit.core = solveCore(p.h, cov, w, haveEpipole ? &epipole : nullptr,
                              initialHomographies.empty() ? nullptr : &initialT, params,
                              fit.status);
-        fit.U = subspaceBasis(fit.core.model);
-        double worst = 0;
-        for (int i = 0; i < n; i++)
-        {
-            const PlaneDlt& d = dlts[i];
-            fit.Uown[i] = frameChange(p.f, d.frame) * fit.U;
-            fit.sub[i] = subspaceConstrainedDlt(d.points, fit.Uown[i]);
-            fit.hOwn[i] = fit.Uown[i] * fit.sub[i].x;
-            fit.consistency[i] = planeConsistency(d, fit.hOwn[i], p.nl.weightSigma[i]);
-            worst = std::max(worst, fit.consistency[i]);
-        }
+        constrainPlanes(fit, p, dlts);
+        const double worst = *std::max_element(fit.consistency.begin(), fit.consistency.end());
         if (worst < kThreshold || round == kRounds)
             break;
         fit.status |= REFINE_HOMOGRAPHIES_PLANES_REWEIGHTED;
@@ -220,14 +287,35 @@ SubspaceFit fitSubspace(const JointProblem& p, const std::vector<PlaneDlt>& dlts
                 // The weight of a covariance scaled by f is the weight scaled by 1 / f.
                 const double f = fit.consistency[i] / kExpected;
                 cov[i] *= f;
+                inflation[i] *= f;
                 if (params.weighted)
-                {
                     w[i].W /= f;
-                    w[i].L /= std::sqrt(f);
-                }
             }
     }
+    if (withTransferStep && params.weighted)
+        transferStep(fit, p, dlts, inflation, params);
     return fit;
+}
+
+// The first-order covariance of x (h = U x, the subspace given) at the noise level sigma: that
+// of the constrained DLT (Appendix D with U), or after the transfer step the inverse of the
+// information of (18) restricted to the subspace, on the complement of x.
+Eigen::MatrixXd subspaceCovariance(const SubspaceFit& fit, const PlaneDlt& d, int i,
+                                   double sigma)
+{
+    const double s = d.frame.s(), sp = d.frame.sp();
+    if (!fit.transferred)
+        return nullVectorCovariance(d.points, fit.Uown[i], fit.sub[i], sigma, s, sp);
+    const LinearizedTransfer lt = linearizeTransfer(d.points, fit.hOwn[i], 1.0, s, sp);
+    if (!lt.ok)
+        return nullVectorCovariance(d.points, fit.Uown[i],
+                                    subspaceConstrainedDlt(d.points, fit.Uown[i]), sigma, s, sp);
+    // M x = 0 (N h_own = 0), so M + c x x^T is invertible and its inverse is M^+ + x x^T / c.
+    const Eigen::MatrixXd M = fit.Uown[i].transpose() * lt.information * fit.Uown[i];
+    const Eigen::VectorXd& x = fit.x[i];
+    const double c = M.trace() / 3;
+    const Eigen::MatrixXd xx = x * x.transpose();
+    return sigma * sigma * (Eigen::MatrixXd((M + c * xx).inverse()) - xx / c);
 }
 
 // Step 8 and what the report shows of SUBSPACE: each plane's constrained homography with its
@@ -266,12 +354,10 @@ MethodResult subspaceResult(const JointProblem& p, const std::vector<PlaneDlt>& 
             continue;
         }
         HomographyEstimate e;
-        e.h = fit.U * fit.sub[i].x;
+        e.h = fit.U * fit.x[i];
         e.covariance.setZero();
         if (output == JointOutput::COVARIANCES)
-            e.covariance = fit.U *
-                           nullVectorCovariance(d.points, fit.Uown[i], fit.sub[i], p.nl.sigma[i],
-                                                d.frame.s(), d.frame.sp()) *
+            e.covariance = fit.U * subspaceCovariance(fit, d, i, p.nl.sigma[i]) *
                            fit.U.transpose();
         r.estimates[i] = inFrame(e, p.f, Frame::pixels());
     }
@@ -315,7 +401,9 @@ JointEstimate estimateJointly(const JointProblem& p, const std::vector<PlaneDlt>
     const bool singleCandidate = single.keptAgainstSeparate();
     if (singleCandidate && single.noiseFree)
         return singleResult(p, single);
-    const SubspaceFit fit = fitSubspace(p, dlts, initialHomographies, params);
+    // BUNDLE and ML minimize (18) from the solutions of (8) themselves: no transfer step.
+    const SubspaceFit fit =
+        fitSubspace(p, dlts, initialHomographies, params, output != JointOutput::SUBSPACE);
     if (singleCandidate && single.keptAgainstSharedMotion(fit.consistency))
         return singleResult(p, single);
     JointEstimate j;
