@@ -41,6 +41,22 @@ std::vector<PlaneDlt> perPlaneDlt(const std::vector<PlanePoints>& pixelPlanes)
     return out;
 }
 
+bool planeUndetermined(const PlanePoints& plane, double sigma, double sigmaDst)
+{
+    const Eigen::Matrix2Xd* views[] = {&plane.src, &plane.dst};
+    const double noise[] = {sigma, sigmaDst};
+    for (int v = 0; v < 2; v++)
+    {
+        const Eigen::Matrix2Xd c = views[v]->colwise() - views[v]->rowwise().mean();
+        const Eigen::Matrix2d cov = c * c.transpose() / double(views[v]->cols());
+        const double across = std::sqrt(std::max(
+            0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov).eigenvalues()[0]));
+        if (across < 3 * noise[v])
+            return true;
+    }
+    return false;
+}
+
 HomographyEstimate dltEstimate(const PlanePoints& points, const DltResult& dlt, const Frame& f,
                                double sigma)
 {

@@ -44,6 +44,12 @@ struct PlaneDlt
 //! The DLT of every plane in its own frame; throws when a plane is not determined.
 std::vector<PlaneDlt> perPlaneDlt(const std::vector<PlanePoints>& pixelPlanes);
 
+//! REFINE_HOMOGRAPHIES_PLANE_UNDETERMINED for one plane: in either view, the spread of its
+//! points across their principal line (the square root of the smaller eigenvalue of their
+//! covariance) is below 3 times the noise of their coordinates (`sigma` in the first view,
+//! `sigmaDst` in the second), so the noise alone could put them there.
+bool planeUndetermined(const PlanePoints& plane, double sigma, double sigmaDst);
+
 //! The plain DLT of a plane with its covariance (Appendix D), in the plane's frame.
 HomographyEstimate dltEstimate(const PlanePoints& points, const DltResult& dlt, const Frame& f,
                                double sigma);

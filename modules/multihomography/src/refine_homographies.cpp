@@ -113,22 +113,12 @@ const char* statusMessage(int status)
     return "ok";
 }
 
-// REFINE_HOMOGRAPHIES_PLANE_UNDETERMINED: in either view, the spread of a plane's points across
-// their principal line (the square root of the smaller eigenvalue of their covariance) is below
-// 3 sigma_i, so the noise alone could put them there.
 bool somePlaneUndetermined(const std::vector<PlanePoints>& planes,
                            const std::vector<double>& sigmas)
 {
     for (size_t i = 0; i < planes.size() && i < sigmas.size(); i++)
-        for (const Eigen::Matrix2Xd* x : {&planes[i].src, &planes[i].dst})
-        {
-            const Eigen::Matrix2Xd c = x->colwise() - x->rowwise().mean();
-            const Eigen::Matrix2d cov = c * c.transpose() / double(x->cols());
-            const double across = std::sqrt(std::max(
-                0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov).eigenvalues()[0]));
-            if (across < 3 * sigmas[i])
-                return true;
-        }
+        if (planeUndetermined(planes[i], sigmas[i], sigmas[i]))
+            return true;
     return false;
 }
 

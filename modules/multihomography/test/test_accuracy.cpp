@@ -411,6 +411,40 @@ TEST_P(MultiHomography_SubspaceVsTruth, subspace_mean_near_ba_gt0)
     EXPECT_LE(ratio, 1 + c.bound);
 }
 
+// Scenes with a PLANE_UNDETERMINED plane (left out of the comparisons with BA-GT-0) must not be
+// made worse by the transfer step: there (18) is flat across the plane's line and its
+// Gauss-Newton target arbitrary (seed 83 at sigma 0.5, r 5: 1678 px against the DLT's 2.10,
+// before the step skipped such scenes). Every plane of every such scene of 100 seeds, at
+// sigma 0.5 and 1, r 5: SUBSPACE's error index against its DLT's.
+TEST(MultiHomography_SubspaceVsTruth, undetermined_scenes_stay_near_the_dlt)
+{
+    double worst = 0;
+    int scenes = 0;
+    for (double sigma : {0.5, 1.0})
+        for (int seed = 0; seed < 100; seed++)
+        {
+            multihomography::SyntheticSceneParams sp;
+            sp.sigma = sigma;
+            sp.ratio = 5;
+            const multihomography::SyntheticScene sc =
+                multihomography::generateSyntheticScene(sp, seed);
+            if (!anyPlaneUndetermined(sc))
+                continue;
+            scenes++;
+            const std::vector<Mat> Hs = refine(sc, REFINE_HOMOGRAPHIES_SUBSPACE, true);
+            const std::vector<Mat> Hd = refine(sc, REFINE_HOMOGRAPHIES_DLT, true);
+            for (size_t k = 0; k < Hs.size(); k++)
+                worst = std::max(worst, multihomography::homographyErrorIndex(
+                                            Hs[k], sc.cleanSrc[k], sc.cleanDst[k]) /
+                                            multihomography::homographyErrorIndex(
+                                                Hd[k], sc.cleanSrc[k], sc.cleanDst[k]));
+        }
+    std::printf("%d scenes with an undetermined plane: worst SUBSPACE / DLT error index %.3f\n",
+                scenes, worst);
+    EXPECT_GT(scenes, 5);
+    EXPECT_LT(worst, 3.0);
+}
+
 // REFINE_HOMOGRAPHIES_INIT_SPREAD (on by default): where both starts of (8) end in a poor
 // minimum, the spread starts find a better one. 4 planes x 20 points, the third 3 times noisier,
 // 100 seeded scenes (those with an undetermined plane left out): the default against
@@ -455,7 +489,7 @@ TEST(MultiHomography_SubspaceStarts, spread_starts_lower_the_mean_error)
 }
 
 // Met (60 seeded scenes each, issue 14's bounds; SUBSPACE mean / BA-GT-0 mean): 3 planes sigma 1
-// r 1 (0.9992x), r 3 (1.0082x; 1.0128x without the transfer step of doc/method.md, "Step 9"),
+// r 1 (0.9992x), r 3 (1.0082x; 1.0128x without the transfer step of doc/method.md, "Step 8b"),
 // 2 planes sigma 1 (0.9895x), 4 planes sigma 1 (1.0034x), 5 planes sigma 1 (1.0043x; 1.0138x
 // without the transfer step), 3 planes sigma 2.5 r 1 (1.0065x; 1.0150x without it, 1.060x
 // while SINGLE_HOMOGRAPHY was decided against separate homographies only, "Step 3").
@@ -469,7 +503,7 @@ INSTANTIATE_TEST_CASE_P(Configurations, MultiHomography_SubspaceVsTruth, ::testi
 // (1.0179x without the transfer step); sigma 2.5 r 5: 1.0537x (1.2947x without), with 29 of
 // 60 scenes left out. BUNDLE itself, from the same starts, is 1.029x at sigma 1 r 5 on seeds
 // 1000-1099: BA-GT-0 starts at the truth, and on a few scenes (18) has a lower minimum near it
-// than the one reached from the data (doc/method.md, "Step 9"). 8 planes x 20 points:
+// than the one reached from the data (doc/method.md, "Step 8b"). 8 planes x 20 points:
 // generateSyntheticScene cannot place them with its default parameters (seed 0), so that
 // configuration is not run.
 INSTANTIATE_TEST_CASE_P(DISABLED_NotMet, MultiHomography_SubspaceVsTruth, ::testing::Values(

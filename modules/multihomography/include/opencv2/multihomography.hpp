@@ -50,7 +50,8 @@ enum RefineHomographiesMethod
     //! needs at least 5 planes.
     REFINE_HOMOGRAPHIES_RANK4 = 1,
     //! The joint estimator of @cite ChenSuter2009 (Sect. 4.2): covariance-weighted rank-one
-    //! decomposition, then a subspace-constrained DLT per plane. The default.
+    //! decomposition, then a subspace-constrained DLT per plane, then (ours) two Gauss-Newton
+    //! passes of (18) in the same parametrization. The default.
     REFINE_HOMOGRAPHIES_SUBSPACE = 2,
     //! Bundle adjustment over the motion (Sect. 5 of @cite ChenSuter2009): minimizes the
     //! symmetric transfer error (18) (or (17), see RefineHomographiesParams::bundleObjective)
@@ -341,7 +342,15 @@ a plane that fits the subspace much worse than its noise allows has its covarian
 is singular, receives its own DLT homography (status REFINE_HOMOGRAPHIES_INCONSISTENT_PLANE).
 Before all this, a likelihood-ratio test decides whether a single homography explains every
 plane (pure rotation, weak parallax); if so every plane receives it
-(REFINE_HOMOGRAPHIES_SINGLE_HOMOGRAPHY).
+(REFINE_HOMOGRAPHIES_SINGLE_HOMOGRAPHY). After it (the transfer step, also ours; only with
+`weighted`), (8) is solved twice more from its solution, each column now the symmetric transfer
+error (18) of its plane to second order about its homography in the subspace, and each plane
+receives the model's column: two Gauss-Newton steps of (18). The first-order covariances of
+(8) around the noisy DLTs are poor for a noisy or small plane; this takes SUBSPACE to within
+1 % of bundle adjustment from the ground truth on most of the paper's protocol, for a quarter
+more time. The report's `objective`, `iterations` and `initialization` are those of (8) before
+it; `t`, `subspace`, `planeConsistency` and the covariances (the inverse of the information of
+(18) restricted to the subspace) are after it.
 
 The BUNDLE and ML methods continue from there (or from the DLT, or from the caller's
 homographies, see RefineHomographiesParams::refinementStart). The start \f$(A, t, v_i)\f$ is read

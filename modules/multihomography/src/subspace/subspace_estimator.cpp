@@ -4,7 +4,7 @@
 
 // SUBSPACE (Chen & Suter 2009, Sect. 4.2) chained from its steps: joint frame, per-plane DLTs,
 // the single-homography test, t from M and from the epipole, the Core problem (8) with the
-// consistency reweighting, and the subspace-constrained DLT (15)-(16).
+// consistency reweighting, the subspace-constrained DLT (15)-(16) and the transfer step.
 
 #include "precomp.hpp"
 #include "subspace/subspace_estimator.hpp"
@@ -180,7 +180,7 @@ void constrainPlanes(SubspaceFit& fit, const JointProblem& p, const std::vector<
     }
 }
 
-// The transfer step (ours, doc/method.md "Step 9"): (8) again, each column now the symmetric
+// The transfer step (ours, doc/method.md "Step 8b"): (8) again, each column now the symmetric
 // transfer error (18) of its plane to second order about its homography in the subspace
 // (linearizeTransfer), weighted down as step 8 left it, and minimized from the model found.
 // Each pass is one Gauss-Newton step of (18) in the unknowns of (8). A plane that cannot be
@@ -192,6 +192,13 @@ void transferStep(SubspaceFit& fit, const JointProblem& p, const std::vector<Pla
                   const std::vector<double>& inflation, const RefineHomographiesParams& params)
 {
     const int n = (int)dlts.size();
+    // An undetermined plane's (18) is flat across its points' line: its Gauss-Newton target
+    // is then arbitrary (1700 px off on one scene of the paper's protocol), where the
+    // constrained DLT stays near its DLT.
+    for (int i = 0; i < n; i++)
+        if (planeUndetermined(dlts[i].points, p.nl.sigma[i] * dlts[i].frame.s(),
+                              p.nl.sigma[i] * dlts[i].frame.sp()))
+            return;
     const TermCriteria& c = params.criteria;
     const int maxIt = (c.type & TermCriteria::COUNT) ? c.maxCount : 10000;
     const double eps = (c.type & TermCriteria::EPS) ? c.epsilon : 0.0;
