@@ -20,7 +20,9 @@ HomographyEstimate inFrame(const HomographyEstimate& e, const Frame& from, const
     HomographyEstimate out;
     out.h = g / n;
     const Matrix9d J = (Matrix9d::Identity() - out.h * out.h.transpose()) / n;
-    out.covariance = J * K * e.covariance * K.transpose() * J.transpose();
+    const Matrix9d JK = J.lazyProduct(K);
+    const Matrix9d JKC = JK.lazyProduct(e.covariance);
+    out.covariance = JKC.lazyProduct(JK.transpose());
     return out;
 }
 

@@ -63,7 +63,8 @@ NormalEquations linearize(const std::vector<Vector9d>& h, const std::vector<Colu
             WK.col(r) = W.middleCols<3>(3 * r) * v;
             WUt.col(r) = t[0] * W.col(r) + t[1] * W.col(3 + r) + t[2] * W.col(6 + r);
         }
-        const Vector9d Wu = W * m.u, Wr = W * (h[i] - modelColumn(m, (int)i));
+        const Vector9d res = h[i] - modelColumn(m, (int)i);
+        const Vector9d Wu = W.lazyProduct(m.u), Wr = W.lazyProduct(res);
         ne.Agg.topLeftCorner<9, 9>() += d * d * W;
         ne.Agg.block<9, 3>(0, 9) += d * WK;
         ne.Agg.block<3, 9>(9, 0) += d * WK.transpose();
@@ -122,7 +123,11 @@ CoreModel dampedStep(const NormalEquations& ne, const CoreModel& m, double lambd
         S -= ne.Agp[i].lazyProduct(local[i].solve(ne.Agp[i].transpose()));
         rhs -= ne.Agp[i] * local[i].solve(ne.bp[i]);
     }
-    const Vector12d dg = S.ldlt().solve(rhs);
+    // S is positive definite (a Schur complement of the damped normal equations); LDLT only
+    // when rounding makes Cholesky fail.
+    const Eigen::LLT<Matrix12d> llt(S);
+    const Vector12d dg = llt.info() == Eigen::Success ? Vector12d(llt.solve(rhs))
+                                                      : Vector12d(S.ldlt().solve(rhs));
     CoreModel next = m;
     next.u += dg.head<9>();
     next.t += dg.tail<3>();

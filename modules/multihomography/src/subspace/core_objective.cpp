@@ -68,7 +68,11 @@ Matrix93d planeBasis(const Eigen::Vector3d& v)
 
 Vector9d modelColumn(const CoreModel& m, int i)
 {
-    return m.u * m.d[i] + translationBasis(m.t) * m.v[i];
+    // U_t v_i = t kron v_i.
+    Vector9d c = m.u * m.d[i];
+    for (int r = 0; r < 3; r++)
+        c.segment<3>(3 * r) += m.t[r] * m.v[i];
+    return c;
 }
 
 double coreObjective(const std::vector<Vector9d>& h, const std::vector<ColumnWeight>& w,
@@ -78,7 +82,7 @@ double coreObjective(const std::vector<Vector9d>& h, const std::vector<ColumnWei
     for (size_t i = 0; i < h.size(); i++)
     {
         const Vector9d r = h[i] - modelColumn(m, (int)i);
-        sum += r.dot(w[i].W * r);
+        sum += r.dot(w[i].W.lazyProduct(r));
     }
     return sum;
 }

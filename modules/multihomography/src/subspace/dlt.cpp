@@ -84,7 +84,7 @@ template <int K>
 NullVector leastRightSingularVectorFixed(const Eigen::MatrixXd& B)
 {
     typedef Eigen::Matrix<double, K, K> MatrixK;
-    const Eigen::SelfAdjointEigenSolver<MatrixK> eig(MatrixK(B.transpose() * B));
+    const Eigen::SelfAdjointEigenSolver<MatrixK> eig(MatrixK(B.transpose().lazyProduct(B)));
     const Eigen::Matrix<double, K, 1> s =
         eig.eigenvalues().reverse().cwiseMax(0.0).cwiseSqrt();
     const MatrixK V = eig.eigenvectors().rowwise().reverse();

@@ -223,8 +223,9 @@ void transferStep(SubspaceFit& fit, const JointProblem& p, const std::vector<Pla
             // The sign of the model's column, from which the minimization starts.
             if (h[i].dot(modelColumn(fit.core.model, i)) < 0)
                 h[i] = -h[i];
-            w[i] = informationWeight(h[i], (scale * scale / inflation[i]) * Kinv.transpose() *
-                                               lt.information * Kinv);
+            const Matrix9d NKinv = lt.information.lazyProduct(Kinv);
+            w[i] = informationWeight(h[i], (scale * scale / inflation[i]) *
+                                               Kinv.transpose().lazyProduct(NKinv));
         }
         // A pass is itself one step of an iteration: (8) to 1e-6 of its value is enough.
         const double passEps = std::max(eps, kPassTolerance * coreObjective(h, w, fit.core.model));

@@ -26,32 +26,33 @@ LinearizedTransfer linearizeTransfer(const PlanePoints& plane, const Vector9d& h
     // Rows of J, four per correspondence: with a = H x and y = H^-1 x' (homogeneous),
     //   d r_fwd = -w' P(a) dH x,   d r_bwd = w P(y) H^-1 dH y,   P(a) = [I_2, -a_12 / a_3] / a_3,
     // and dH z = (I_3 kron z^T) dh for row-major h. The residuals themselves are
-    // SymmetricTransferCost's.
-    const int p = plane.size();
-    Eigen::Matrix<double, Eigen::Dynamic, 9> J(4 * p, 9);
-    Eigen::VectorXd r(4 * p);
-    for (int j = 0; j < p; j++)
+    // SymmetricTransferCost's. N and g accumulate per correspondence.
+    Matrix9d N = Matrix9d::Zero();
+    Vector9d g = Vector9d::Zero();
+    for (int j = 0; j < plane.size(); j++)
     {
         const Eigen::Vector3d x(plane.src(0, j), plane.src(1, j), 1.0);
         const Eigen::Vector3d xp(plane.dst(0, j), plane.dst(1, j), 1.0);
         const SymmetricTransferCost cost(plane.src.col(j), plane.dst.col(j), w, wp);
-        cost(hu.data(), r.data() + 4 * j);
+        Eigen::Vector4d r;
+        cost(hu.data(), r.data());
         const Eigen::Vector3d a = H * x, y = Hinv * xp;
         Eigen::Matrix<double, 2, 3> Pa, Py;
         Pa << 1, 0, -a[0] / a[2], 0, 1, -a[1] / a[2];
         Py << 1, 0, -y[0] / y[2], 0, 1, -y[1] / y[2];
         const Eigen::Matrix<double, 2, 3> F = (-wp / a[2]) * Pa;
         const Eigen::Matrix<double, 2, 3> B = (w / y[2]) * (Py * Hinv);
+        Eigen::Matrix<double, 4, 9> Jj;
         for (int k = 0; k < 3; k++)
         {
-            J.block<2, 3>(4 * j, 3 * k) = F.col(k) * x.transpose();
-            J.block<2, 3>(4 * j + 2, 3 * k) = B.col(k) * y.transpose();
+            Jj.block<2, 3>(0, 3 * k) = F.col(k) * x.transpose();
+            Jj.block<2, 3>(2, 3 * k) = B.col(k) * y.transpose();
         }
+        if (!r.allFinite() || !Jj.allFinite())
+            return out;
+        N.noalias() += Jj.transpose().lazyProduct(Jj);
+        g.noalias() += Jj.transpose().lazyProduct(r);
     }
-    if (!r.allFinite() || !J.allFinite())
-        return out;
-    const Matrix9d N = J.transpose() * J;
-    const Vector9d g = J.transpose() * r;
     // N h = 0, so N + c h h^T (c > 0) is invertible exactly when N has rank 8, its inverse is
     // N^+ + h h^T / c, and (as h^T g = 0) N^+ g is its solution for g.
     const double c = N.trace() / 8;
