@@ -7,6 +7,7 @@
 #include "precomp.hpp"
 #include "subspace/core_objective.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
@@ -14,11 +15,23 @@ namespace cv { namespace multihomography { namespace detail {
 
 ColumnWeight columnWeight(const Vector9d& h, const Matrix9d& covariance)
 {
-    // C^+ from the eigenvectors of C orthogonal to h (the smallest eigenvalue belongs to h),
-    // eigenvalues floored at 1e-12 of the largest.
+    // C^+ on the complement of h. P C P has the null vector h, so for c > 0
+    // (P C P + c h h^T)^-1 = (P C P)^+ + h h^T / c: a Cholesky when its pivots are not
+    // negligible. Otherwise the eigenvectors of P C P orthogonal to h (the smallest eigenvalue belongs to
+    // h), eigenvalues floored at 1e-12 of the largest.
     const Vector9d hn = h.normalized();
     const Matrix9d P = Matrix9d::Identity() - hn * hn.transpose();
-    Eigen::SelfAdjointEigenSolver<Matrix9d> eig(P * covariance * P);
+    const Matrix9d CP = covariance.lazyProduct(P);
+    const Matrix9d PCP = P.lazyProduct(CP);
+    const double c = PCP.trace() / 8;
+    const Eigen::LLT<Matrix9d> llt(PCP + c * hn * hn.transpose());
+    const Vector9d pivots = llt.matrixLLT().diagonal().cwiseAbs2();
+    if (c > 0 && llt.info() == Eigen::Success && pivots.minCoeff() > 1e-12 * pivots.maxCoeff())
+    {
+        const Matrix9d inverse = llt.solve(Matrix9d::Identity());
+        return informationWeight(hn, inverse - hn * hn.transpose() / c);
+    }
+    Eigen::SelfAdjointEigenSolver<Matrix9d> eig(PCP);
     const Eigen::Matrix<double, 9, 1> lambda = eig.eigenvalues();
     const Matrix9d& E = eig.eigenvectors();
     const double lmax = std::max(lambda[8], 1e-300);

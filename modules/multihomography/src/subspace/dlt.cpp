@@ -94,6 +94,33 @@ NullVector leastRightSingularVectorFixed(const Eigen::MatrixXd& B)
     return nullVectorFrom(svd.singularValues(), svd.matrixV(), svd.singularValues().size(), K);
 }
 
+// The least eigenvector of the positive semidefinite N by inverse iteration from x, a unit
+// vector near it: each iteration shrinks the other components by lambda_1 / lambda_2 at least,
+// and the DLT's reweighted normal matrices have a well separated least eigenvalue. The
+// eigen-decomposition (five times the cost) decides when N is singular to working precision or
+// the iteration has not settled to 1e-10 after kIterations.
+Vector9d leastEigenvectorNear(const Matrix9d& N, const Vector9d& x)
+{
+    const int kIterations = 6;
+    const Eigen::LLT<Matrix9d> llt(N);
+    const Vector9d pivots = llt.matrixLLT().diagonal().cwiseAbs2();
+    if (llt.info() == Eigen::Success && pivots.minCoeff() > 1e-14 * pivots.maxCoeff())
+    {
+        Vector9d y = x;
+        for (int k = 0; k < kIterations; k++)
+        {
+            Vector9d next = llt.solve(y).normalized();
+            if (next.dot(y) < 0)
+                next = -next;
+            const bool settled = (next - y).norm() < 1e-10;
+            y = next;
+            if (settled && y.allFinite())
+                return y;
+        }
+    }
+    return Eigen::SelfAdjointEigenSolver<Matrix9d>(N).eigenvectors().col(0);
+}
+
 } // namespace
 
 NullVector leastRightSingularVector(const Eigen::MatrixXd& B)
@@ -167,8 +194,7 @@ Vector9d sampsonRefinedHomography(const PlanePoints& plane, const Vector9d& h0, 
             if (C.determinant() > 0)
                 N.noalias() += A.transpose().lazyProduct(C.inverse().lazyProduct(A));
         }
-        Eigen::SelfAdjointEigenSolver<Matrix9d> eig(N);
-        const Vector9d next = eig.eigenvectors().col(0);
+        const Vector9d next = leastEigenvectorNear(N, h);
         const double cost = sampsonSum(plane, unvecRowMajor(next), s, sp);
         if (!(cost < sampson))
             break;
