@@ -113,7 +113,9 @@ CoreModel dampedStep(const NormalEquations& ne, const CoreModel& m, double lambd
     const double rho = std::max(ne.Agg.trace() / 12.0, 1e-300);
     S += rho * G.transpose().lazyProduct(G);
     Vector12d rhs = ne.bg;
-    std::vector<Eigen::LDLT<Eigen::Matrix4d> > local(n);
+    // Each damped block is positive definite, by 1e-12 of its trace at least (a plane whose d_i
+    // or v_i the objective does not see): far above rounding, so a Cholesky.
+    std::vector<Eigen::LLT<Eigen::Matrix4d> > local(n);
     for (size_t i = 0; i < n; i++)
     {
         Eigen::Matrix4d A = ne.App[i];
