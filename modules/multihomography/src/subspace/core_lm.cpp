@@ -29,19 +29,21 @@ struct NormalEquations
     std::vector<Matrix124d> Agp;
     std::vector<Eigen::Matrix4d> App;
     std::vector<Eigen::Vector4d> bp;
+    std::vector<Eigen::Matrix<double, 4, 13> > local;  // dampedStep's A_i^-1 [Agp_i^T, bp_i]
 };
 
-NormalEquations linearize(const std::vector<Vector9d>& h, const std::vector<ColumnWeight>& w,
-                          const CoreModel& m)
+// Into `ne`, whose storage is reused from one iteration to the next.
+void linearize(const std::vector<Vector9d>& h, const std::vector<ColumnWeight>& w,
+               const CoreModel& m, NormalEquations& ne)
 {
     const size_t n = h.size();
     const Eigen::Vector3d& t = m.t;
-    NormalEquations ne;
     ne.Agg.setZero();
     ne.bg.setZero();
     ne.Agp.resize(n);
     ne.App.resize(n);
     ne.bp.resize(n);
+    ne.local.resize(n);
     for (size_t i = 0; i < n; i++)
     {
         // With K = I_3 kron v_i (planeBasis) and U_t = t kron I_3 (translationBasis), the
@@ -88,7 +90,6 @@ NormalEquations linearize(const std::vector<Vector9d>& h, const std::vector<Colu
         }
         ne.bp[i] << m.u.dot(Wr), Utt(Wr);
     }
-    return ne;
 }
 
 // Rows of the gauge constraints on dg: u^T du = 0, t^T dt = 0, U_t^T du = 0.
@@ -101,8 +102,51 @@ Eigen::Matrix<double, 5, 12> gaugeRows(const CoreModel& m)
     return G;
 }
 
+// Solves A X = B in place by Cholesky, A symmetric; false when a pivot is not positive. At these
+// sizes (4 and 12) the plain loops are several times cheaper than Eigen's blocked LLT.
+template <int K, int C>
+bool choleskySolve(Eigen::Matrix<double, K, K> A, Eigen::Matrix<double, K, C>& B)
+{
+    for (int j = 0; j < K; j++)
+    {
+        double d = A(j, j);
+        for (int k = 0; k < j; k++)
+            d -= A(j, k) * A(j, k);
+        if (!(d > 0))
+            return false;
+        d = std::sqrt(d);
+        A(j, j) = d;
+        for (int i = j + 1; i < K; i++)
+        {
+            double v = A(i, j);
+            for (int k = 0; k < j; k++)
+                v -= A(i, k) * A(j, k);
+            A(i, j) = v / d;
+        }
+    }
+    for (int c = 0; c < C; c++)
+    {
+        for (int i = 0; i < K; i++)
+        {
+            double v = B(i, c);
+            for (int k = 0; k < i; k++)
+                v -= A(i, k) * B(k, c);
+            B(i, c) = v / A(i, i);
+        }
+        for (int i = K - 1; i >= 0; i--)
+        {
+            double v = B(i, c);
+            for (int k = i + 1; k < K; k++)
+                v -= A(k, i) * B(k, c);
+            B(i, c) = v / A(i, i);
+        }
+    }
+    return true;
+}
+
 // The damped step, with the per-plane unknowns eliminated (Schur complement on g).
-CoreModel dampedStep(const NormalEquations& ne, const CoreModel& m, double lambda)
+// Into `next` (storage reused).
+void dampedStep(NormalEquations& ne, const CoreModel& m, double lambda, CoreModel& next)
 {
     const size_t n = ne.App.size();
     const Eigen::Matrix<double, 5, 12> G = gaugeRows(m);
@@ -114,33 +158,34 @@ CoreModel dampedStep(const NormalEquations& ne, const CoreModel& m, double lambd
     S += rho * G.transpose().lazyProduct(G);
     Vector12d rhs = ne.bg;
     // Each damped block is positive definite, by 1e-12 of its trace at least (a plane whose d_i
-    // or v_i the objective does not see): far above rounding, so a Cholesky.
-    std::vector<Eigen::LLT<Eigen::Matrix4d> > local(n);
+    // or v_i the objective does not see): far above rounding. S is positive definite too (a
+    // Schur complement of the damped normal equations): LDLT only when rounding makes its
+    // Cholesky fail.
     for (size_t i = 0; i < n; i++)
     {
         Eigen::Matrix4d A = ne.App[i];
         A.diagonal() += lambda * ne.App[i].diagonal();
         A.diagonal().array() += 1e-12 * std::max(ne.App[i].trace(), 1e-300);
-        local[i].compute(A);
-        S -= ne.Agp[i].lazyProduct(local[i].solve(ne.Agp[i].transpose()));
-        rhs -= ne.Agp[i] * local[i].solve(ne.bp[i]);
+        Eigen::Matrix<double, 4, 13>& X = ne.local[i];
+        X << ne.Agp[i].transpose(), ne.bp[i];
+        if (!choleskySolve(A, X))
+            X = A.ldlt().solve(X);
+        S.noalias() -= ne.Agp[i].lazyProduct(X.leftCols<12>());
+        rhs.noalias() -= ne.Agp[i].lazyProduct(X.col(12));
     }
-    // S is positive definite (a Schur complement of the damped normal equations); LDLT only
-    // when rounding makes Cholesky fail.
-    const Eigen::LLT<Matrix12d> llt(S);
-    const Vector12d dg = llt.info() == Eigen::Success ? Vector12d(llt.solve(rhs))
-                                                      : Vector12d(S.ldlt().solve(rhs));
-    CoreModel next = m;
+    Vector12d dg = rhs;
+    if (!choleskySolve(S, dg))
+        dg = S.ldlt().solve(rhs);
+    next = m;
     next.u += dg.head<9>();
     next.t += dg.tail<3>();
     for (size_t i = 0; i < n; i++)
     {
-        const Eigen::Vector4d dp = local[i].solve(ne.bp[i] - ne.Agp[i].transpose() * dg);
+        const Eigen::Vector4d dp = ne.local[i].col(12) - ne.local[i].leftCols<12>() * dg;
         next.d[i] += dp[0];
         next.v[i] += dp.tail<3>();
     }
     normalizeGauge(next);
-    return next;
 }
 
 } // namespace
@@ -148,7 +193,8 @@ CoreModel dampedStep(const NormalEquations& ne, const CoreModel& m, double lambd
 Eigen::VectorXd coreGradient(const std::vector<Vector9d>& h, const std::vector<ColumnWeight>& w,
                              const CoreModel& m)
 {
-    const NormalEquations ne = linearize(h, w, m);
+    NormalEquations ne;
+    linearize(h, w, m, ne);
     const size_t n = h.size();
     Eigen::VectorXd g(12 + 4 * n);
     g.head<12>() = -2 * ne.bg;
@@ -162,10 +208,12 @@ CoreSolution solveCoreLM(const std::vector<Vector9d>& h, const std::vector<Colum
 {
     CoreSolution s = startingSolution(h, w, start);
     double lambda = 1e-4;
-    NormalEquations ne = linearize(h, w, s.model);
+    NormalEquations ne;
+    linearize(h, w, s.model, ne);
+    CoreModel next;
     while (s.iterations < maxIterations)
     {
-        const CoreModel next = dampedStep(ne, s.model, lambda);
+        dampedStep(ne, s.model, lambda, next);
         const double objective = coreObjective(h, w, next);
         s.iterations++;
         if (std::isfinite(objective) && objective <= s.objective)
@@ -179,7 +227,7 @@ CoreSolution solveCoreLM(const std::vector<Vector9d>& h, const std::vector<Colum
                 s.converged = true;
                 break;
             }
-            ne = linearize(h, w, s.model);
+            linearize(h, w, s.model, ne);
         }
         else
         {

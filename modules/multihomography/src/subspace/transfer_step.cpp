@@ -25,8 +25,10 @@ LinearizedTransfer linearizeTransfer(const PlanePoints& plane, const Vector9d& h
     const double w = 1 / (s * sigma), wp = 1 / (sp * sigma);
     // Rows of J, four per correspondence: with a = H x and y = H^-1 x' (homogeneous),
     //   d r_fwd = -w' P(a) dH x,   d r_bwd = w P(y) H^-1 dH y,   P(a) = [I_2, -a_12 / a_3] / a_3,
-    // and dH z = (I_3 kron z^T) dh for row-major h. The residuals themselves are
-    // SymmetricTransferCost's. N and g accumulate per correspondence.
+    // and dH z = (I_3 kron z^T) dh for row-major h: J_j = [F kron x^T; B kron y^T] with the 2 x 3
+    // F = -w' P(a) / a_3 and B = w P(y) H^-1 / y_3. So J_j^T J_j = F^T F kron x x^T +
+    // B^T B kron y y^T and J_j^T r_j = F^T r_fwd kron x + B^T r_bwd kron y, accumulated per
+    // correspondence. The residuals themselves are SymmetricTransferCost's.
     Matrix9d N = Matrix9d::Zero();
     Vector9d g = Vector9d::Zero();
     for (int j = 0; j < plane.size(); j++)
@@ -42,16 +44,17 @@ LinearizedTransfer linearizeTransfer(const PlanePoints& plane, const Vector9d& h
         Py << 1, 0, -y[0] / y[2], 0, 1, -y[1] / y[2];
         const Eigen::Matrix<double, 2, 3> F = (-wp / a[2]) * Pa;
         const Eigen::Matrix<double, 2, 3> B = (w / y[2]) * (Py * Hinv);
-        Eigen::Matrix<double, 4, 9> Jj;
+        if (!r.allFinite() || !F.allFinite() || !B.allFinite())
+            return out;
+        const Eigen::Matrix3d FF = F.transpose() * F, BB = B.transpose() * B;
+        const Eigen::Matrix3d xx = x * x.transpose(), yy = y * y.transpose();
+        const Eigen::Vector3d Fr = F.transpose() * r.head<2>(), Br = B.transpose() * r.tail<2>();
         for (int k = 0; k < 3; k++)
         {
-            Jj.block<2, 3>(0, 3 * k) = F.col(k) * x.transpose();
-            Jj.block<2, 3>(2, 3 * k) = B.col(k) * y.transpose();
+            for (int l = 0; l < 3; l++)
+                N.block<3, 3>(3 * k, 3 * l) += FF(k, l) * xx + BB(k, l) * yy;
+            g.segment<3>(3 * k) += Fr[k] * x + Br[k] * y;
         }
-        if (!r.allFinite() || !Jj.allFinite())
-            return out;
-        N.noalias() += Jj.transpose().lazyProduct(Jj);
-        g.noalias() += Jj.transpose().lazyProduct(r);
     }
     // N h = 0, so N + c h h^T (c > 0) is invertible exactly when N has rank 8, its inverse is
     // N^+ + h h^T / c, and (as h^T g = 0) N^+ g is its solution for g.
