@@ -147,6 +147,7 @@ struct SubspaceFit
 {
     CoreOutcome core;
     Matrix94d U;
+    std::vector<Matrix9d> toOwn, toJoint;  // frameChange from the joint frame to each plane's, back
     std::vector<Eigen::MatrixXd> Uown;  // U in each plane's own frame
     std::vector<Eigen::VectorXd> x;     // each plane's homography in the subspace: h = U x
     std::vector<NullVector> sub;        // the constrained DLT of each plane (no transfer step)
@@ -165,7 +166,7 @@ void constrainPlanes(SubspaceFit& fit, const JointProblem& p, const std::vector<
     for (size_t i = 0; i < dlts.size(); i++)
     {
         const PlaneDlt& d = dlts[i];
-        fit.Uown[i] = frameChange(p.f, d.frame) * fit.U;
+        fit.Uown[i] = Matrix94d(fit.toOwn[i].lazyProduct(fit.U));
         if (fit.transferred)
         {
             fit.x[i] = (fit.U.transpose() * modelColumn(fit.core.model, (int)i)).normalized();
@@ -216,8 +217,8 @@ void transferStep(SubspaceFit& fit, const JointProblem& p, const std::vector<Pla
                 return;
             // To the joint frame: h = K h_own / |K h_own| moves by (I - h h^T) K / |K h_own|,
             // so the information there is |K h_own|^2 K^-T N K^-1 (N h_own = 0).
-            const Matrix9d K = frameChange(d.frame, p.f);
-            const Matrix9d Kinv = frameChange(p.f, d.frame);
+            const Matrix9d& K = fit.toJoint[i];
+            const Matrix9d& Kinv = fit.toOwn[i];
             const double scale = (K * fit.hOwn[i].normalized()).norm();
             h[i] = (K * lt.target).normalized();
             // The sign of the model's column, from which the minimization starts.
@@ -269,6 +270,11 @@ SubspaceFit fitSubspace(const JointProblem& p, const std::vector<PlaneDlt>& dlts
             hInit[i] =
                 vecRowMajor(p.f.Tp * initialHomographies[i] * p.f.T.inverse()).normalized();
         initialT = translationFromHomographies(hInit, cov).t;
+    }
+    for (int i = 0; i < n; i++)
+    {
+        fit.toOwn.push_back(frameChange(p.f, dlts[i].frame));
+        fit.toJoint.push_back(frameChange(dlts[i].frame, p.f));
     }
     fit.Uown.resize(n);
     fit.sub.resize(n);
