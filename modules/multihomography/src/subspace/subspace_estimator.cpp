@@ -285,8 +285,6 @@ SubspaceFit fitSubspace(const JointProblem& p, const std::vector<PlaneDlt>& dlts
     std::vector<double> inflation(n, 1.0);
     for (int i = 0; i < n; i++)
         w[i] = params.weighted ? columnWeight(p.h[i], cov[i]) : identityWeight();
-    std::vector<double> previous;  // the consistencies of the round before
-    bool lastRound = false;
     for (int round = 0;; round++)
     {
         fit.core = solveCore(p.h, cov, w, haveEpipole ? &epipole : nullptr,
@@ -294,31 +292,19 @@ SubspaceFit fitSubspace(const JointProblem& p, const std::vector<PlaneDlt>& dlts
                              fit.status);
         constrainPlanes(fit, p, dlts);
         const double worst = *std::max_element(fit.consistency.begin(), fit.consistency.end());
-        if (worst < kThreshold || round == kRounds || lastRound)
+        if (worst < kThreshold || round == kRounds)
             break;
         fit.status |= REFINE_HOMOGRAPHIES_PLANES_REWEIGHTED;
-        // A plane that drags the subspace fits it better once down-weighted. When a round
-        // leaves every inconsistent plane of the round before within 1 % of its consistency
-        // there, the rounds left would only repeat the same inflations (a plane that misfits
-        // the motion of the others): they are applied at once, and (8) is solved a last time.
-        bool stalled = round > 0;
-        for (int i = 0; i < n && stalled; i++)
-            if (fit.consistency[i] > kThreshold &&
-                !(previous[i] > kThreshold && fit.consistency[i] > 0.99 * previous[i]))
-                stalled = false;
         for (int i = 0; i < n; i++)
             if (fit.consistency[i] > kThreshold)
             {
                 // The weight of a covariance scaled by f is the weight scaled by 1 / f.
-                const double f = std::pow(fit.consistency[i] / kExpected,
-                                          stalled ? kRounds - round : 1);
+                const double f = fit.consistency[i] / kExpected;
                 cov[i] *= f;
                 inflation[i] *= f;
                 if (params.weighted)
                     w[i].W /= f;
             }
-        previous = fit.consistency;
-        lastRound = stalled;
     }
     if (withTransferStep && params.weighted)
         transferStep(fit, p, dlts, inflation, params);
