@@ -338,9 +338,8 @@ The SUBSPACE method (the default) follows Sect. 4.2 of @cite ChenSuter2009:
 
 Beyond the paper, the result is checked plane by plane (RefineHomographiesReport::planeConsistency):
 a plane that fits the subspace much worse than its noise allows has its covariance inflated and
-(8) is solved again (up to 10 times, fewer when a round no longer changes the consistencies); a
-plane still inconsistent, or whose constrained homography is singular, receives its own DLT
-homography (status REFINE_HOMOGRAPHIES_INCONSISTENT_PLANE).
+(8) is solved again (up to 10 times); a plane still inconsistent, or whose constrained homography
+is singular, receives its own DLT homography (status REFINE_HOMOGRAPHIES_INCONSISTENT_PLANE).
 Before all this, a likelihood-ratio test decides whether a single homography explains every
 plane (pure rotation, weak parallax); if so every plane receives it
 (REFINE_HOMOGRAPHIES_SINGLE_HOMOGRAPHY). After it (the transfer step, also ours; only with
