@@ -17,8 +17,8 @@ ColumnWeight columnWeight(const Vector9d& h, const Matrix9d& covariance)
 {
     // C^+ on the complement of h. P C P has the null vector h, so for c > 0
     // (P C P + c h h^T)^-1 = (P C P)^+ + h h^T / c: a Cholesky when its pivots are not
-    // negligible. Otherwise the eigenvectors of P C P orthogonal to h (the smallest eigenvalue belongs to
-    // h), eigenvalues floored at 1e-12 of the largest.
+    // negligible. Otherwise the eigenvectors of P C P orthogonal to h (the smallest eigenvalue
+    // belongs to h), eigenvalues floored at 1e-12 of the largest.
     const Vector9d hn = h.normalized();
     const Matrix9d P = Matrix9d::Identity() - hn * hn.transpose();
     const Matrix9d CP = covariance.lazyProduct(P);
