@@ -59,6 +59,15 @@ bool planeUndetermined(const PlanePoints& plane, double sigma, double sigmaDst)
     return false;
 }
 
+bool somePlaneUndetermined(const std::vector<PlanePoints>& planes,
+                           const std::vector<double>& sigmas)
+{
+    for (size_t i = 0; i < planes.size() && i < sigmas.size(); i++)
+        if (planeUndetermined(planes[i], sigmas[i], sigmas[i]))
+            return true;
+    return false;
+}
+
 HomographyEstimate dltEstimate(const PlanePoints& points, const DltResult& dlt, const Frame& f,
                                double sigma)
 {

@@ -50,6 +50,11 @@ std::vector<PlaneDlt> perPlaneDlt(const std::vector<PlanePoints>& pixelPlanes);
 //! `sigmaDst` in the second), so the noise alone could put them there.
 bool planeUndetermined(const PlanePoints& plane, double sigma, double sigmaDst);
 
+//! planeUndetermined for some plane of `planes` (pixels), each at its noise level `sigmas[i]`
+//! in both views.
+bool somePlaneUndetermined(const std::vector<PlanePoints>& planes,
+                           const std::vector<double>& sigmas);
+
 //! The plain DLT of a plane with its covariance (Appendix D), in the plane's frame.
 HomographyEstimate dltEstimate(const PlanePoints& points, const DltResult& dlt, const Frame& f,
                                double sigma);

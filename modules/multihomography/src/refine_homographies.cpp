@@ -113,15 +113,6 @@ const char* statusMessage(int status)
     return "ok";
 }
 
-bool somePlaneUndetermined(const std::vector<PlanePoints>& planes,
-                           const std::vector<double>& sigmas)
-{
-    for (size_t i = 0; i < planes.size() && i < sigmas.size(); i++)
-        if (planeUndetermined(planes[i], sigmas[i], sigmas[i]))
-            return true;
-    return false;
-}
-
 
 // `covariances`: SUBSPACE computes its covariances only for the report.
 MethodResult runMethod(const std::vector<PlanePoints>& planes, const std::vector<PlaneDlt>& dlts,

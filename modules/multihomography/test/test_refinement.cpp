@@ -230,6 +230,77 @@ TEST(MultiHomography_Refinement, same_minimum_from_truth_and_from_subspace)
     EXPECT_GE(same, seeds * 90 / 100);
 }
 
+// Where BA (18) from SUBSPACE's starts ends improbably high (its objective above that of the
+// separate DLTs, sum of 2p_i - 8, by more than the 0.9 quantile of chi^2_{5n-7}), the DLT's
+// starts are tried as well: BUNDLE's objective is then at most BA-DLT's. 5 planes x 20 points,
+// sigma 1.5, the third plane 5 times noisier, 45 seeded scenes (without the DLT's starts, seed 25
+// ends at 470.1 against BA-DLT's 144.6, and seed 41 at 254.2 against 225.0).
+TEST(MultiHomography_Refinement, improbable_minimum_also_tries_the_dlt_starts)
+{
+    int improbable = 0, same = 0;
+    for (int seed = 0; seed < 45; seed++)
+    {
+        multihomography::SyntheticSceneParams sp;
+        sp.numPlanes = 5;
+        sp.sigma = 1.5;
+        sp.ratio = 5;
+        const multihomography::SyntheticScene sc =
+            multihomography::generateSyntheticScene(sp, seed);
+        RefineHomographiesParams p;
+        p.method = REFINE_HOMOGRAPHIES_BUNDLE;
+        std::vector<Mat> H;
+        RefineHomographiesReport bundle, fromDlt;
+        run(sc, p, H, bundle);
+        p.refinementStart = REFINE_HOMOGRAPHIES_START_DLT;
+        run(sc, p, H, fromDlt);
+        double separate = 0;
+        for (const Mat& m : sc.srcPoints)
+            separate += 2 * m.rows - 8;
+        // chi^2_{18} 0.9 quantile (Wilson-Hilferty): 25.99 (tables: 25.99).
+        const double dof = 5 * 5 - 7, a = 2 / (9 * dof), c = 1 - a + 1.2816 * std::sqrt(a);
+        if (!(bundle.refinementCost - separate > dof * c * c * c))
+            continue;
+        improbable++;
+        EXPECT_LE(bundle.refinementCost, fromDlt.refinementCost * (1 + 1e-9)) << "seed " << seed;
+        same += fromDlt.refinementCost <= bundle.refinementCost * (1 + 1e-9);
+    }
+    std::printf("[ INFO ] BA (18) improbable from SUBSPACE's starts in %d of 45 scenes; BUNDLE's "
+                "objective equals BA-DLT's in %d of them\n", improbable, same);
+    EXPECT_GT(improbable, 0);
+}
+
+// ML continues from BUNDLE's solution except where some plane is PLANE_UNDETERMINED: the Gold
+// Standard then slides that plane's corrected points along their line and its homography
+// arbitrarily far (before: 807 px against BUNDLE's 4.8 px, seed 25 below). There ML returns
+// BUNDLE's homographies. 5 planes x 20 points, sigma 2, the third 5 times noisier, 26 seeds.
+TEST(MultiHomography_Refinement, ml_returns_bundle_where_a_plane_is_undetermined)
+{
+    int undetermined = 0;
+    for (int seed = 0; seed <= 25; seed++)
+    {
+        multihomography::SyntheticSceneParams sp;
+        sp.numPlanes = 5;
+        sp.sigma = 2;
+        sp.ratio = 5;
+        const multihomography::SyntheticScene sc =
+            multihomography::generateSyntheticScene(sp, seed);
+        RefineHomographiesParams p;
+        p.method = REFINE_HOMOGRAPHIES_ML;
+        std::vector<Mat> Hml, Hb;
+        RefineHomographiesReport ml, bundle;
+        run(sc, p, Hml, ml);
+        if (!(ml.status & REFINE_HOMOGRAPHIES_PLANE_UNDETERMINED))
+            continue;
+        undetermined++;
+        p.method = REFINE_HOMOGRAPHIES_BUNDLE;
+        run(sc, p, Hb, bundle);
+        for (int k = 0; k < sp.numPlanes; k++)
+            EXPECT_EQ(cv::norm(Hml[k], Hb[k], NORM_INF), 0.0) << "seed " << seed << " plane " << k;
+    }
+    std::printf("[ INFO ] %d of 26 scenes with an undetermined plane\n", undetermined);
+    EXPECT_GT(undetermined, 3);
+}
+
 TEST(MultiHomography_Refinement, subspace_start_needs_fewer_iterations_than_dlt_start)
 {
     double fromSubspace = 0, fromDlt = 0;

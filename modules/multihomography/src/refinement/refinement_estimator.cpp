@@ -8,6 +8,7 @@
 #include "precomp.hpp"
 #include "refinement/refinement_estimator.hpp"
 #include "refinement/bundle_adjustment.hpp"
+#include "subspace/degeneracy.hpp"
 #include "subspace/subspace_dlt.hpp"
 #include "subspace/subspace_estimator.hpp"
 #include "subspace/translation.hpp"
@@ -73,6 +74,38 @@ CameraMatrices readCameraMatrices(const RefineHomographiesParams& params)
     return k;
 }
 
+// The motion closest to the DLT estimates of `dlt` (START_DLT and the fallback of an improbable
+// refinement) or to the caller's homographies (START_INITIAL, with the DLT's covariances, which
+// only rank the planes for M), in the joint frame. The caller's homographies: t from their M
+// (exact for the truth). The DLT: t from their M and from the epipole, both refined (nearly
+// parallel planes make M unreliable, and a start from it alone then often ends in a poor
+// minimum). Empty when n < 3 and the epipole is undetermined.
+std::vector<MotionModel> homographyStarts(const JointFrame& joint, const MethodResult& dlt,
+                                          const std::vector<Eigen::Matrix3d>& initialHomographies,
+                                          const RefineHomographiesParams& params)
+{
+    const int n = (int)dlt.estimates.size();
+    std::vector<Vector9d> h(n);
+    std::vector<Matrix9d> cov(n);
+    for (int i = 0; i < n; i++)
+    {
+        HomographyEstimate e = dlt.estimates[i];
+        if (params.refinementStart == REFINE_HOMOGRAPHIES_START_INITIAL)
+            e.h = vecRowMajor(initialHomographies[i]).normalized();
+        e = inFrame(e, Frame::pixels(), joint.f);
+        h[i] = e.h;
+        cov[i] = e.covariance;
+    }
+    const bool fromInitial = params.refinementStart == REFINE_HOMOGRAPHIES_START_INITIAL;
+    std::vector<MotionModel> motions;
+    Eigen::Vector3d t;
+    if (n >= 3)
+        motions.push_back(motionFromCore(initialModel(h, translationFromHomographies(h, cov).t)));
+    if ((n < 3 || !fromInitial) && epipoleFromFundamental(concatenatePlanes(joint.planes), t))
+        motions.push_back(motionFromCore(initialModel(h, t)));
+    return motions;
+}
+
 // The starts of the refinement, in the joint frame: the solutions of (8) from each
 // initialization (SUBSPACE), or the motion closest to the DLT or caller's homographies with t
 // from them (M for n >= 3, else the epipole). `base` receives what the report shows of the
@@ -116,36 +149,30 @@ Starts refinementStarts(const std::vector<PlanePoints>& pixelPlanes,
         return s;
     }
     s.joint = jointFrame(pixelPlanes);
-    const Frame& f = s.joint.f;
-    // The DLT estimates (in pixels, with their covariances), or the caller's homographies with
-    // the DLT's covariances (which only rank the planes for M), in the joint frame.
     s.base = estimateDltMethod(dlts);
     s.base.hasFrame = true;
-    s.base.frame = f;
-    std::vector<Vector9d> h(n);
-    std::vector<Matrix9d> cov(n);
-    for (int i = 0; i < n; i++)
-    {
-        HomographyEstimate e = s.base.estimates[i];
-        if (params.refinementStart == REFINE_HOMOGRAPHIES_START_INITIAL)
-            e.h = vecRowMajor(initialHomographies[i]).normalized();
-        e = inFrame(e, Frame::pixels(), f);
-        h[i] = e.h;
-        cov[i] = e.covariance;
-    }
-    // The caller's homographies: t from their M (exact for the truth). The DLT: t from their M
-    // and from the epipole, both refined (nearly parallel planes make M
-    // unreliable, and a start from it alone then often ends in a poor minimum).
-    const bool fromDlt = params.refinementStart == REFINE_HOMOGRAPHIES_START_DLT;
-    Eigen::Vector3d t;
-    if (n >= 3)
-        s.motions.push_back(motionFromCore(
-            initialModel(h, translationFromHomographies(h, cov).t)));
-    if ((n < 3 || fromDlt) && epipoleFromFundamental(concatenatePlanes(s.joint.planes), t))
-        s.motions.push_back(motionFromCore(initialModel(h, t)));
+    s.base.frame = s.joint.f;
+    s.motions = homographyStarts(s.joint, s.base, initialHomographies, params);
     if (s.motions.empty())
         CV_Error(Error::StsBadArg, kNoEpipoleForTwoPlanes);
     return s;
+}
+
+// A refined motion is improbable when its objective (18) exceeds that of the separate DLTs
+// (sum_i 2p_i - 8, each plane's sigma_i coming from its own DLT's transfer error) by more than
+// the 0.9 quantile of chi^2 with the model's 5n - 7 degrees of freedom (5n - 5 calibrated), its
+// distribution at the global minimum: the starts of (8) then all ended in a poor minimum of (18),
+// and the DLT's starts are tried as well. Only for the weighted objective (18), whose value is
+// in units of the noise.
+bool improbableRefinement(const RefinementResult& r, const std::vector<PlaneDlt>& dlts,
+                          bool calibrated)
+{
+    const int n = (int)dlts.size();
+    double separate = 0;
+    for (const PlaneDlt& d : dlts)
+        separate += std::max(0, d.dof());
+    const double dof = 5.0 * n - (calibrated ? 5 : 7);
+    return !(r.finalCost - separate <= chiSquareQuantile(dof, kImprobableQuantileZ));
 }
 
 } // namespace
@@ -185,7 +212,8 @@ MethodResult estimateByRefinement(const std::vector<PlanePoints>& pixelPlanes,
     const Eigen::Matrix3d post = K.given ? cal.post : Eigen::Matrix3d::Identity();
     const Eigen::Matrix3d pre = K.given ? cal.pre : Eigen::Matrix3d::Identity();
 
-    // BUNDLE from every start, the lowest objective kept. ML continues from there: started
+    // BUNDLE from every start, the lowest objective kept; from SUBSPACE's, when the lowest is
+    // improbable, from the DLT's as well (improbableRefinement). ML continues from there: started
     // directly from the SUBSPACE solution, the Gold Standard falls into poor local minima of the
     // noisy plane now and then.
     RefinementOptions bundle = options;
@@ -201,7 +229,23 @@ MethodResult estimateByRefinement(const std::vector<PlanePoints>& pixelPlanes,
         if (k == 0 || rk.finalCost < r.finalCost)
             r = rk;
     }
-    if (params.method == REFINE_HOMOGRAPHIES_ML)
+    if (params.refinementStart == REFINE_HOMOGRAPHIES_START_SUBSPACE && !bundle.sigmas.empty() &&
+        improbableRefinement(r, dlts, K.given))
+    {
+        for (MotionModel m : homographyStarts(s.joint, estimateDltMethod(dlts), {}, params))
+        {
+            if (K.given)
+                m = calibratedFromGeneral(m, cal);
+            const RefinementResult rk = refineMotion(s.joint.planes, f, m, bundle);
+            if (rk.finalCost < r.finalCost)
+                r = rk;
+        }
+    }
+    // ML continues from BUNDLE's solution unless some plane is undetermined (PLANE_UNDETERMINED):
+    // its points then lie on a line up to the noise, and the Gold Standard slides their
+    // corrected points along it, and the plane's homography with them, arbitrarily far (5 planes,
+    // sigma 2, r 5, seed 25: 807 px against BUNDLE's 4.8 px). ML then returns BUNDLE's solution.
+    if (params.method == REFINE_HOMOGRAPHIES_ML && !somePlaneUndetermined(pixelPlanes, nl.sigma))
     {
         const int bundleIterations = r.iterations;
         r = refineMotion(s.joint.planes, f, r.model, options);

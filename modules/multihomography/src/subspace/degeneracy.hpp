@@ -19,6 +19,11 @@ double chiSquareQuantile(double dof, double z);
 //! SUBSPACE's per-plane consistency check.
 const double kTestLevelZ = 3.09;
 
+//! The standard normal's 0.9 quantile: an objective above this quantile of its distribution at
+//! the global minimum is improbable there, and more starts are tried (SUBSPACE's spread starts,
+//! the DLT's starts of BUNDLE and ML).
+const double kImprobableQuantileZ = 1.2816;
+
 //! Upper tail probability P(X > x) of the chi-square distribution with `dof` degrees of freedom,
 //! by the same Wilson-Hilferty approximation: from 3 dof on, absolute error below 2e-3 and
 //! relative error below 15 % down to P = 0.001 (tested against tables).

@@ -55,7 +55,6 @@ namespace {
 // when the best objective (8) of the other starts is above the 0.9 quantile of chi^2_{5n-7}, its
 // distribution at the global minimum.
 const int kSpreadStarts = 3;
-const double kSpreadQuantileZ = 1.2816;
 
 Eigen::Vector3d spreadDirection(int k)
 {
@@ -122,7 +121,7 @@ CoreOutcome solveCore(const std::vector<Vector9d>& h, const std::vector<Matrix9d
     // Both starts can fall in the basin of a poor minimum (nearly lateral motion, where M and
     // the fundamental matrix give poor directions): an improbably high objective calls for more.
     if ((params.initialization & REFINE_HOMOGRAPHIES_INIT_SPREAD) &&
-        !(best.objective <= chiSquareQuantile(5.0 * n - 7, kSpreadQuantileZ)))
+        !(best.objective <= chiSquareQuantile(5.0 * n - 7, kImprobableQuantileZ)))
         for (int k = 0; k < kSpreadStarts; k++)
         {
             const CoreSolution sol = solveFrom(spreadDirection(k));
