@@ -362,10 +362,11 @@ class MultiHomography_SubspaceVsTruth : public ::testing::TestWithParam<Subspace
 {
 };
 
-TEST_P(MultiHomography_SubspaceVsTruth, subspace_mean_near_ba_gt0)
+// The mean error index (20) of `method` over all planes of c.scenes seeded scenes (those with an
+// undetermined plane left out) against BA-GT-0's, printed and checked against c.bound.
+void expectMeanNearBaGt0(const SubspaceVsTruthCase& c, int method, const char* name)
 {
-    const SubspaceVsTruthCase c = GetParam();
-    std::vector<double> sub, ba;
+    std::vector<double> est, ba;
     int singular = 0, skipped = 0;
     for (int seed = 0; seed < c.scenes; seed++)
     {
@@ -382,17 +383,17 @@ TEST_P(MultiHomography_SubspaceVsTruth, subspace_mean_near_ba_gt0)
             skipped++;
             continue;
         }
-        const std::vector<Mat> Hs = refine(sc, REFINE_HOMOGRAPHIES_SUBSPACE, true);
+        const std::vector<Mat> He = refine(sc, method, true);
         const std::vector<Mat> Hb = bundleFromTruth(sc);
         for (int k = 0; k < c.planes; k++)
         {
             try
             {
-                const double es =
-                    multihomography::homographyErrorIndex(Hs[k], sc.cleanSrc[k], sc.cleanDst[k]);
+                const double ee =
+                    multihomography::homographyErrorIndex(He[k], sc.cleanSrc[k], sc.cleanDst[k]);
                 const double eb =
                     multihomography::homographyErrorIndex(Hb[k], sc.cleanSrc[k], sc.cleanDst[k]);
-                sub.push_back(es);
+                est.push_back(ee);
                 ba.push_back(eb);
             }
             catch (const cv::Exception&)
@@ -401,15 +402,39 @@ TEST_P(MultiHomography_SubspaceVsTruth, subspace_mean_near_ba_gt0)
             }
         }
     }
-    const double ratio = mean(sub) / mean(ba);
-    std::printf("%d planes, sigma %.1f, r %g, %d scenes (%d left out): SUBSPACE mean %.5f "
+    const double ratio = mean(est) / mean(ba);
+    std::printf("%d planes, sigma %.1f, r %g, %d scenes (%d left out): %s mean %.5f "
                 "(median %.5f), BA-GT-0 mean %.5f (median %.5f): %.4fx (bound %.2fx)\n",
-                c.planes, c.sigma, c.ratio, c.scenes, skipped, mean(sub), median(sub), mean(ba),
-                median(ba), ratio, 1 + c.bound);
+                c.planes, c.sigma, c.ratio, c.scenes, skipped, name, mean(est), median(est),
+                mean(ba), median(ba), ratio, 1 + c.bound);
     EXPECT_EQ(singular, 0);
     EXPECT_LE(skipped, c.scenes / 4);
     EXPECT_LE(ratio, 1 + c.bound);
 }
+
+TEST_P(MultiHomography_SubspaceVsTruth, subspace_mean_near_ba_gt0)
+{
+    expectMeanNearBaGt0(GetParam(), REFINE_HOMOGRAPHIES_SUBSPACE, "SUBSPACE");
+}
+
+// BUNDLE against BA-GT-0 (issue 17, point 1): the same comparison, within 3 % (1.0040x, 1.0107x,
+// 1.0174x and 1.0100x when written). 150 scenes, not 60: on seeds 0-59 alone r 3 gives 1.0333x,
+// from two scenes - seed 1 ends in a poorer minimum of (18) (100.27 against 98.81 from the
+// truth), and in seed 3 BUNDLE's minimum is lower than BA-GT-0's but farther from the truth. At
+// higher noise BA-GT-0 often keeps such a higher minimum near the truth it started from
+// (doc/method.md, "Step 9").
+class MultiHomography_BundleVsTruth : public ::testing::TestWithParam<SubspaceVsTruthCase>
+{
+};
+
+TEST_P(MultiHomography_BundleVsTruth, bundle_mean_near_ba_gt0)
+{
+    expectMeanNearBaGt0(GetParam(), REFINE_HOMOGRAPHIES_BUNDLE, "BUNDLE");
+}
+
+INSTANTIATE_TEST_CASE_P(Configurations, MultiHomography_BundleVsTruth, ::testing::Values(
+    SubspaceVsTruthCase{3, 1.0, 1.0, 150, 0.03}, SubspaceVsTruthCase{3, 1.0, 3.0, 150, 0.03},
+    SubspaceVsTruthCase{3, 1.0, 5.0, 150, 0.03}, SubspaceVsTruthCase{5, 1.0, 5.0, 80, 0.03}));
 
 // Scenes with a PLANE_UNDETERMINED plane (left out of the comparisons with BA-GT-0) must not be
 // made worse by the transfer step: there (18) is flat across the plane's line and its
