@@ -65,7 +65,9 @@ enum RefineHomographiesMethod
     //! @cite HartleyZisserman2003 (Sect. 4.5), so that every plane's corrected points obey one
     //! shared motion (3n + 7 motion unknowns; \f$\hat\sigma_i\f$ is
     //! RefineHomographiesReport::sigmas).
-    //! Started from the BUNDLE (18) solution.
+    //! Started from the BUNDLE (18) solution. Where some plane is
+    //! REFINE_HOMOGRAPHIES_PLANE_UNDETERMINED, returns that BUNDLE solution: the Gold Standard
+    //! would move such a plane's homography arbitrarily far along its flat direction.
     REFINE_HOMOGRAPHIES_ML = 4
 };
 
@@ -82,7 +84,10 @@ enum RefineHomographiesBundleObjective
 //! Where the BUNDLE and ML refinements start.
 enum RefineHomographiesStart
 {
-    //! From the SUBSPACE estimate (the paper's BA-pro; the default).
+    //! From the SUBSPACE estimate (the paper's BA-pro; the default). With objective (18), when
+    //! the lowest objective reached is improbably high for the model (above the separate DLTs'
+    //! by more than the 0.9 quantile of \f$\chi^2_{5n-7}\f$), the starts of
+    //! REFINE_HOMOGRAPHIES_START_DLT are refined as well and the lowest objective wins.
     REFINE_HOMOGRAPHIES_START_SUBSPACE = 0,
     //! From the independent normalized DLT homographies (BA-DLT): the motion closest to them
     //! for t from their \f$M\f$ and for t the epipole, both refined, the lower objective kept.
