@@ -19,9 +19,11 @@ namespace {
 
 using namespace cv;
 
-multihomography::SyntheticScene scene(int seed, double sigma = 1.0, double ratio = 1.0)
+multihomography::SyntheticScene scene(int seed, double sigma = 1.0, double ratio = 1.0,
+                                      int planes = 3)
 {
     multihomography::SyntheticSceneParams sp;
+    sp.numPlanes = planes;
     sp.sigma = sigma;
     sp.ratio = ratio;
     return multihomography::generateSyntheticScene(sp, seed);
@@ -202,6 +204,18 @@ TEST(MultiHomography_Refinement, gauge_no_failure_over_1000_scenes)
     EXPECT_LE(limit, 20); // 1 % of the 2000 runs (10 at the time of writing)
 }
 
+// The report of BUNDLE (18) from `start`.
+RefineHomographiesReport bundleFrom(const multihomography::SyntheticScene& sc, int start)
+{
+    RefineHomographiesParams p;
+    p.method = REFINE_HOMOGRAPHIES_BUNDLE;
+    p.refinementStart = start;
+    std::vector<Mat> H;
+    RefineHomographiesReport report;
+    run(sc, p, H, report);
+    return report;
+}
+
 // From the ground truth and from SUBSPACE, BA (18) reaches the same minimum (1e-9 relative),
 // except where the objective has several minima (the paper's Sect. 5.1.3): counted and printed,
 // with which start found the lower one.
@@ -212,13 +226,10 @@ TEST(MultiHomography_Refinement, same_minimum_from_truth_and_from_subspace)
     for (int seed = 0; seed < seeds; seed++)
     {
         const multihomography::SyntheticScene sc = scene(seed, 1.0, seed % 2 ? 5.0 : 1.0);
-        RefineHomographiesParams p;
-        p.method = REFINE_HOMOGRAPHIES_BUNDLE;
-        std::vector<Mat> H;
-        RefineHomographiesReport fromSubspace, fromTruth;
-        run(sc, p, H, fromSubspace);
-        p.refinementStart = REFINE_HOMOGRAPHIES_START_INITIAL;
-        run(sc, p, H, fromTruth);
+        const RefineHomographiesReport fromSubspace =
+            bundleFrom(sc, REFINE_HOMOGRAPHIES_START_SUBSPACE);
+        const RefineHomographiesReport fromTruth =
+            bundleFrom(sc, REFINE_HOMOGRAPHIES_START_INITIAL);
         const double a = fromSubspace.refinementCost, b = fromTruth.refinementCost;
         const bool equal = std::abs(a - b) <= 1e-9 * std::max(a, b);
         same += equal;
@@ -240,19 +251,9 @@ TEST(MultiHomography_Refinement, improbable_minimum_also_tries_the_dlt_starts)
     int improbable = 0, same = 0;
     for (int seed = 0; seed < 45; seed++)
     {
-        multihomography::SyntheticSceneParams sp;
-        sp.numPlanes = 5;
-        sp.sigma = 1.5;
-        sp.ratio = 5;
-        const multihomography::SyntheticScene sc =
-            multihomography::generateSyntheticScene(sp, seed);
-        RefineHomographiesParams p;
-        p.method = REFINE_HOMOGRAPHIES_BUNDLE;
-        std::vector<Mat> H;
-        RefineHomographiesReport bundle, fromDlt;
-        run(sc, p, H, bundle);
-        p.refinementStart = REFINE_HOMOGRAPHIES_START_DLT;
-        run(sc, p, H, fromDlt);
+        const multihomography::SyntheticScene sc = scene(seed, 1.5, 5, 5);
+        const RefineHomographiesReport bundle = bundleFrom(sc, REFINE_HOMOGRAPHIES_START_SUBSPACE);
+        const RefineHomographiesReport fromDlt = bundleFrom(sc, REFINE_HOMOGRAPHIES_START_DLT);
         double separate = 0;
         for (const Mat& m : sc.srcPoints)
             separate += 2 * m.rows - 8;
@@ -278,12 +279,7 @@ TEST(MultiHomography_Refinement, ml_returns_bundle_where_a_plane_is_undetermined
     int undetermined = 0;
     for (int seed = 0; seed <= 25; seed++)
     {
-        multihomography::SyntheticSceneParams sp;
-        sp.numPlanes = 5;
-        sp.sigma = 2;
-        sp.ratio = 5;
-        const multihomography::SyntheticScene sc =
-            multihomography::generateSyntheticScene(sp, seed);
+        const multihomography::SyntheticScene sc = scene(seed, 2, 5, 5);
         RefineHomographiesParams p;
         p.method = REFINE_HOMOGRAPHIES_ML;
         std::vector<Mat> Hml, Hb;
@@ -294,7 +290,7 @@ TEST(MultiHomography_Refinement, ml_returns_bundle_where_a_plane_is_undetermined
         undetermined++;
         p.method = REFINE_HOMOGRAPHIES_BUNDLE;
         run(sc, p, Hb, bundle);
-        for (int k = 0; k < sp.numPlanes; k++)
+        for (int k = 0; k < 5; k++)
             EXPECT_EQ(cv::norm(Hml[k], Hb[k], NORM_INF), 0.0) << "seed " << seed << " plane " << k;
     }
     std::printf("[ INFO ] %d of 26 scenes with an undetermined plane\n", undetermined);
