@@ -85,18 +85,18 @@ std::vector<MotionModel> homographyStarts(const JointFrame& joint, const MethodR
                                           const RefineHomographiesParams& params)
 {
     const int n = (int)dlt.estimates.size();
+    const bool fromInitial = params.refinementStart == REFINE_HOMOGRAPHIES_START_INITIAL;
     std::vector<Vector9d> h(n);
     std::vector<Matrix9d> cov(n);
     for (int i = 0; i < n; i++)
     {
         HomographyEstimate e = dlt.estimates[i];
-        if (params.refinementStart == REFINE_HOMOGRAPHIES_START_INITIAL)
+        if (fromInitial)
             e.h = vecRowMajor(initialHomographies[i]).normalized();
         e = inFrame(e, Frame::pixels(), joint.f);
         h[i] = e.h;
         cov[i] = e.covariance;
     }
-    const bool fromInitial = params.refinementStart == REFINE_HOMOGRAPHIES_START_INITIAL;
     std::vector<MotionModel> motions;
     Eigen::Vector3d t;
     if (n >= 3)
