@@ -247,9 +247,16 @@ MethodResult estimateByRefinement(const std::vector<PlanePoints>& pixelPlanes,
     // sigma 2, r 5, seed 25: 807 px against BUNDLE's 4.8 px). ML then returns BUNDLE's solution.
     if (params.method == REFINE_HOMOGRAPHIES_ML && !somePlaneUndetermined(pixelPlanes, nl.sigma))
     {
-        const int bundleIterations = r.iterations;
-        r = refineMotion(s.joint.planes, f, r.model, options);
-        r.iterations += bundleIterations;
+        RefinementResult ml = refineMotion(s.joint.planes, f, r.model, options);
+        ml.iterations += r.iterations;
+        // ... and keeps it unless the Gold Standard left BUNDLE's basin: (18) at its solution
+        // above BUNDLE's minimum by more than the 0.999 quantile of chi^2 over the 3n + 7
+        // unknowns of the motion, far more than two estimators of one motion differ by noise.
+        RefinementOptions evaluate = bundle;
+        evaluate.maxIterations = 0;
+        const double transferAtMl = refineMotion(s.joint.planes, f, ml.model, evaluate).initialCost;
+        if (!(transferAtMl - r.finalCost > chiSquareQuantile(3.0 * n + 7, kTestLevelZ)))
+            r = ml;
     }
     // How much the refined motion costs each plane (reported only: the Sampson minimum of a
     // strongly perspective plane is approximate, and planes are not excluded on this basis).
