@@ -206,8 +206,6 @@ MethodResult estimateByRefinement(const std::vector<PlanePoints>& pixelPlanes,
         cal.post = f.Tp * K.K2;
         cal.pre = K.K1.inverse() * f.T.inverse();
         options.calibration = &cal;
-        for (MotionModel& m : s.motions)
-            m = calibratedFromGeneral(m, cal);
     }
     const Eigen::Matrix3d post = K.given ? cal.post : Eigen::Matrix3d::Identity();
     const Eigen::Matrix3d pre = K.given ? cal.pre : Eigen::Matrix3d::Identity();
@@ -222,25 +220,24 @@ MethodResult estimateByRefinement(const std::vector<PlanePoints>& pixelPlanes,
         bundle.cost = RefinementCost::SymmetricTransfer;
         bundle.sigmas = transferNoiseLevels(pixelPlanes, dlts).weightSigma;
     }
+    // The refinement from each start (a general motion, made calibrated when K is given), the
+    // lowest objective kept in r.
     RefinementResult r;
-    for (size_t k = 0; k < s.motions.size(); k++)
-    {
-        const RefinementResult rk = refineMotion(s.joint.planes, f, s.motions[k], bundle);
-        if (k == 0 || rk.finalCost < r.finalCost)
-            r = rk;
-    }
+    bool refined = false;
+    auto refineFrom = [&](const std::vector<MotionModel>& starts) {
+        for (const MotionModel& m : starts)
+        {
+            const RefinementResult rk = refineMotion(
+                s.joint.planes, f, K.given ? calibratedFromGeneral(m, cal) : m, bundle);
+            if (!refined || rk.finalCost < r.finalCost)
+                r = rk;
+            refined = true;
+        }
+    };
+    refineFrom(s.motions);
     if (params.refinementStart == REFINE_HOMOGRAPHIES_START_SUBSPACE && !bundle.sigmas.empty() &&
         improbableRefinement(r, dlts, K.given))
-    {
-        for (MotionModel m : homographyStarts(s.joint, estimateDltMethod(dlts), {}, params))
-        {
-            if (K.given)
-                m = calibratedFromGeneral(m, cal);
-            const RefinementResult rk = refineMotion(s.joint.planes, f, m, bundle);
-            if (rk.finalCost < r.finalCost)
-                r = rk;
-        }
-    }
+        refineFrom(homographyStarts(s.joint, estimateDltMethod(dlts), {}, params));
     // ML continues from BUNDLE's solution unless some plane is undetermined (PLANE_UNDETERMINED):
     // its points then lie on a line up to the noise, and the Gold Standard slides their
     // corrected points along it, and the plane's homography with them, arbitrarily far (5 planes,
