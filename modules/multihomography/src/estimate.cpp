@@ -23,6 +23,7 @@ HomographyEstimate inFrame(const HomographyEstimate& e, const Frame& from, const
     const Matrix9d JK = J.lazyProduct(K);
     const Matrix9d JKC = JK.lazyProduct(e.covariance);
     out.covariance = JKC.lazyProduct(JK.transpose());
+    out.shared = JK * e.shared;
     return out;
 }
 

@@ -17,11 +17,14 @@
 
 namespace cv { namespace multihomography { namespace detail {
 
-//! A unit-norm homography and its first-order covariance, in some frame.
+//! A unit-norm homography and its first-order covariance, in some frame. Estimates of several
+//! planes that share a motion are correlated through it: cov(h_i, h_j) = shared_i shared_j^T for
+//! i != j (`shared` has as many columns for every plane of one result, or none: uncorrelated).
 struct HomographyEstimate
 {
     Vector9d h;
     Matrix9d covariance;
+    Eigen::Matrix<double, 9, Eigen::Dynamic> shared;
 };
 
 //! One estimate per plane.
@@ -58,6 +61,31 @@ bool somePlaneUndetermined(const std::vector<PlanePoints>& planes,
 //! The plain DLT of a plane with its covariance (Appendix D), in the plane's frame.
 HomographyEstimate dltEstimate(const PlanePoints& points, const DltResult& dlt, const Frame& f,
                                double sigma);
+
+/** The shared motion at a solution, in the joint frame: each plane that shares it has
+h_i = c_i a + (t kron I_3) w_i (t of unit norm), and A may move along the columns of `aTangent`.
+For a general motion these are the five directions off span[a, t kron I_3] (tangentOffSubspace);
+for a calibrated one, A ~ post R pre moves by the three rotations of R. */
+struct SharedMotion
+{
+    Vector9d a;
+    Eigen::Vector3d t;
+    Eigen::MatrixXd aTangent;
+};
+
+//! The orthonormal complement (9 x 5) of span[a, t kron I_3]: how a general A moves.
+Eigen::MatrixXd tangentOffSubspace(const Vector9d& a, const Eigen::Vector3d& t);
+
+/** The first-order covariance of the homographies of the planes that share one motion
+(`shares[i]`): the inverse of the information of their points, each plane's Sampson information
+(sampsonInformation) at its estimate estimates[i].h (unit norm, in the joint frame `f`) at the
+noise level sigmas[i], on the manifold of the model, with 3n + 7 unknowns (general) or 3n + 5
+(calibrated). Sets each sharing plane's `covariance` (rank 8) and `shared` (its correlation with
+the others through the motion, HomographyEstimate); other planes keep their covariance and get
+zero `shared` columns. */
+void sharedMotionCovariances(const std::vector<PlaneDlt>& dlts, const Frame& f,
+                             const std::vector<double>& sigmas, const SharedMotion& motion,
+                             const std::vector<bool>& shares, Estimates& estimates);
 
 struct NoiseLevels
 {

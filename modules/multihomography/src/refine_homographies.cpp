@@ -27,7 +27,8 @@ RefineHomographiesParams::RefineHomographiesParams()
       refinementStart(REFINE_HOMOGRAPHIES_START_SUBSPACE),
       refinementCriteria(TermCriteria::COUNT + TermCriteria::EPS, 500, 1e-10),
       modelSignificance(1e-3),
-      independentIfRejected(false)
+      independentIfRejected(false),
+      jointCovariance(false)
 {
 }
 
@@ -43,8 +44,8 @@ namespace multihomography { namespace detail {
 namespace {
 
 // Scaled like findHomography (h33 = 1 unless h33 is tiny, then unit Frobenius norm), with the
-// Jacobian of the scaling applied to the covariance when C is given.
-void scaleLikeFindHomography(const HomographyEstimate& e, Mat& H, Mat* C)
+// Jacobian of the scaling applied to the covariance and to `shared` when C is given.
+void scaleLikeFindHomography(HomographyEstimate& e, Mat& H, Mat* C)
 {
     const double scale = findHomographyScale(e.h);
     const Vector9d out = e.h / scale;
@@ -57,6 +58,31 @@ void scaleLikeFindHomography(const HomographyEstimate& e, Mat& H, Mat* C)
         J = (Matrix9d::Identity() - out * Vector9d::Unit(8).transpose()) / scale;
     const Matrix9d Cout = J * e.covariance * J.transpose();
     eigen2cv(Cout, *C);
+    e.shared = J * e.shared;
+}
+
+// RefineHomographiesReport::jointCovariance from the returned covariances and the correlations
+// through the motion (HomographyEstimate::shared, scaled as returned).
+Mat jointCovariance(const Estimates& estimates, const std::vector<Mat>& covariances)
+{
+    const int n = (int)estimates.size();
+    Mat C = Mat::zeros(9 * n, 9 * n, CV_64F);
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++)
+        {
+            Mat block = C(Rect(9 * j, 9 * i, 9, 9));
+            if (i == j)
+                covariances[i].copyTo(block);
+            else if (estimates[i].shared.cols() > 0 &&
+                     estimates[i].shared.cols() == estimates[j].shared.cols())
+            {
+                const Matrix9d Cij = estimates[i].shared * estimates[j].shared.transpose();
+                Mat m;
+                eigen2cv(Cij, m);
+                m.copyTo(block);
+            }
+        }
+    return C;
 }
 
 double rmsSymmetricTransferError(const std::vector<PlanePoints>& planes,
@@ -114,7 +140,7 @@ const char* statusMessage(int status)
 }
 
 
-// `covariances`: SUBSPACE computes its covariances only for the report.
+// `covariances`: SUBSPACE, BUNDLE and ML compute their covariances only for the report.
 MethodResult runMethod(const std::vector<PlanePoints>& planes, const std::vector<PlaneDlt>& dlts,
                        const std::vector<Eigen::Matrix3d>& initial,
                        const RefineHomographiesParams& params, bool covariances)
@@ -127,7 +153,7 @@ MethodResult runMethod(const std::vector<PlanePoints>& planes, const std::vector
         return estimateRank4(jointProblem(planes, dlts), dlts);
     case REFINE_HOMOGRAPHIES_BUNDLE:
     case REFINE_HOMOGRAPHIES_ML:
-        return estimateByRefinement(planes, dlts, initial, params);
+        return estimateByRefinement(planes, dlts, initial, params, covariances);
     default:  // REFINE_HOMOGRAPHIES_SUBSPACE (validateParams checked the method)
         return estimateSubspaceMethod(jointProblem(planes, dlts), dlts, initial, params,
                                       covariances);
@@ -215,6 +241,8 @@ double refineWithReport(InputArrayOfArrays srcPoints, InputArrayOfArrays dstPoin
     for (int i = 0; i < n; i++)
         scaleLikeFindHomography(result.estimates[i], H[i],
                                 report ? &report->covariances[i] : nullptr);
+    if (report && params.jointCovariance)
+        report->jointCovariance = jointCovariance(result.estimates, report->covariances);
 
     homographies.create(n, 1, CV_64F);
     for (int i = 0; i < n; i++)

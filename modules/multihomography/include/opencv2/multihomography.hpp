@@ -228,6 +228,9 @@ struct CV_EXPORTS_W_SIMPLE RefineHomographiesParams
     //! homographies instead of the joint ones (REFINE_HOMOGRAPHIES_INDEPENDENT_RETURNED).
     //! false by default.
     CV_PROP_RW bool independentIfRejected;
+    //! Also return the joint covariance of all the homographies,
+    //! RefineHomographiesReport::jointCovariance (9n x 9n). false by default.
+    CV_PROP_RW bool jointCovariance;
 };
 
 /** @brief What cv::refineHomographies found, besides the homographies.
@@ -271,10 +274,25 @@ struct CV_EXPORTS_W_SIMPLE RefineHomographiesReport
     //! degrees of freedom; planes with exactly 4 points get the pooled estimate of the others.
     CV_PROP_RW std::vector<double> sigmas;
     //! Per-plane 9x9 CV_64F first-order covariance of the returned homography (row-major
-    //! vectorization, scaled as returned, h33 = 1), given the estimated subspace (for BUNDLE
-    //! and ML: the covariance of the plane's DLT constrained to the refined motion's subspace
-    //! \f$[A, t \otimes I_3]\f$, a first-order approximation of theirs).
+    //! vectorization, scaled as returned: h33 = 1, so of rank 8 with no h33 row or column), at
+    //! the noise levels `sigmas`. DLT: each plane's own (Appendix D). SUBSPACE, BUNDLE and ML:
+    //! the inverse of the information of all planes' points about the shared motion and the
+    //! planes (the Gold Standard's, to first order), evaluated at the returned homographies, so
+    //! it includes the uncertainty of the motion; a plane that does not share the motion
+    //! (INCONSISTENT_PLANE) has its DLT's. RANK4: the DLT's projected onto the subspace (rank 3,
+    //! the subspace taken as exact). With SINGLE_HOMOGRAPHY, the joint DLT's.
+    //! @note First-order: it describes the error only while the motion is well determined.
+    //! When the translation is uncertain by more than a few degrees (nearly parallel planes,
+    //! strong noise) the error is larger and less Gaussian than it says (doc/method.md,
+    //! "Covariances").
     CV_PROP_RW std::vector<Mat> covariances;
+    //! With RefineHomographiesParams::jointCovariance, the 9n x 9n CV_64F first-order
+    //! covariance of all the returned homographies stacked (plane by plane, each vectorized
+    //! as in `covariances`, whose blocks lie on its diagonal): the planes that share the motion
+    //! are correlated through it (rank 3n + 7 for n such planes, 3n + 5 calibrated). The
+    //! off-diagonal blocks are zero for DLT, RANK4 and planes with their own DLT. Empty
+    //! otherwise.
+    CV_PROP_RW Mat jointCovariance;
     //! Per plane, how much the subspace costs it: the increase of its Sampson error from its
     //! own minimum (see `sigmas`) to the subspace-constrained homography, over
     //! \f$\hat\sigma_i^2\f$. Of the order of 5 when the shared-motion model holds
@@ -354,8 +372,8 @@ receives the model's column: two Gauss-Newton steps of (18). The first-order cov
 (8) around the noisy DLTs are poor for a noisy or small plane; this takes SUBSPACE to within
 1 % of bundle adjustment from the ground truth on most of the paper's protocol, for a quarter
 more time. The report's `objective`, `iterations` and `initialization` are those of (8) before
-it; `t`, `subspace`, `planeConsistency` and the covariances (the inverse of the information of
-(18) restricted to the subspace) are after it.
+it; `t`, `subspace`, `planeConsistency` and the covariances (RefineHomographiesReport::covariances,
+with the uncertainty of the motion) are after it.
 
 The BUNDLE and ML methods continue from there (or from the DLT, or from the caller's
 homographies, see RefineHomographiesParams::refinementStart). The start \f$(A, t, v_i)\f$ is read

@@ -18,6 +18,14 @@
 namespace cv { namespace multihomography { namespace detail {
 namespace {
 
+// [w]_x: [w]_x y = w x y.
+Eigen::Matrix3d crossMatrix(const Eigen::Vector3d& w)
+{
+    Eigen::Matrix3d W;
+    W << 0, -w[2], w[1], w[2], 0, -w[0], -w[1], w[0], 0;
+    return W;
+}
+
 // A Core solution as a motion: column i is u d_i + U_t v_i, i.e. H_i ~ A + t (v_i / d_i)^T with
 // A = unvec(u).
 MotionModel motionFromCore(const CoreModel& c)
@@ -180,7 +188,7 @@ bool improbableRefinement(const RefinementResult& r, const std::vector<PlaneDlt>
 MethodResult estimateByRefinement(const std::vector<PlanePoints>& pixelPlanes,
                                   const std::vector<PlaneDlt>& dlts,
                                   const std::vector<Eigen::Matrix3d>& initialHomographies,
-                                  const RefineHomographiesParams& params)
+                                  const RefineHomographiesParams& params, bool covariances)
 {
     const int n = (int)pixelPlanes.size();
     Starts s = refinementStarts(pixelPlanes, dlts, initialHomographies, params);
@@ -271,25 +279,37 @@ MethodResult estimateByRefinement(const std::vector<PlanePoints>& pixelPlanes,
     if (!r.converged)
         out.status |= REFINE_HOMOGRAPHIES_REFINEMENT_NOT_CONVERGED;
 
-    // Each plane's homography with the first-order covariance of its DLT constrained to the
-    // refined motion's subspace [A, t kron I_3] (in the joint frame).
-    CoreModel motion;
-    motion.u = vecRowMajor(post * r.model.A * pre).normalized();
+    // Each plane's homography (the sign of its DLT) and, for the report, its first-order
+    // covariance under the refined motion, in the joint frame.
+    SharedMotion motion;
+    motion.a = vecRowMajor(post * r.model.A * pre).normalized();
     motion.t = post * r.model.t;
-    const Matrix94d U = subspaceBasis(motion);
+    if (K.given)
+    {
+        motion.aTangent.resize(9, 3);
+        for (int k = 0; k < 3; k++)
+            motion.aTangent.col(k) = vecRowMajor(
+                post * crossMatrix(Eigen::Vector3d::Unit(k)) * r.model.A * pre);
+    }
+    else
+        motion.aTangent = tangentOffSubspace(motion.a, motion.t);
     out.estimates.resize(n);
     for (int i = 0; i < n; i++)
     {
         const Vector9d h = vecRowMajor(post * r.model.homography(i) * pre).normalized();
-        const PlaneDlt& p = dlts[i];
-        const Eigen::MatrixXd Uown = frameChange(f, p.frame) * U;
-        const NullVector sub = subspaceConstrainedDlt(p.points, Uown);
-        HomographyEstimate e;
-        e.h = h.dot(U * sub.x) < 0 ? Vector9d(-h) : h;
-        e.covariance = U * nullVectorCovariance(p.points, Uown, sub, nl.sigma[i], p.frame.s(),
-                                                p.frame.sp()) * U.transpose();
-        out.estimates[i] = inFrame(e, f, Frame::pixels());
+        const Vector9d own = frameChange(f, dlts[i].frame) * h;
+        out.estimates[i].h = own.dot(dlts[i].dlt.h) < 0 ? Vector9d(-h) : h;
+        out.estimates[i].covariance.setZero();
     }
+    if (covariances)
+        sharedMotionCovariances(dlts, f, nl.sigma, motion, std::vector<bool>(n, true),
+                                out.estimates);
+    for (HomographyEstimate& e : out.estimates)
+        e = inFrame(e, f, Frame::pixels());
+    CoreModel core;
+    core.u = motion.a;
+    core.t = motion.t;
+    const Matrix94d U = subspaceBasis(core);
     out.subspace = U;
     out.hasTranslation = true;
     out.t = reportedTranslation(f.Tp.inverse() * motion.t);

@@ -13,13 +13,13 @@
 namespace cv { namespace multihomography { namespace detail {
 
 /** The refinement (params.method BUNDLE or ML) over all planes from every start
-(params.refinementStart), the lowest objective kept; each plane's homography with the covariance
-of its DLT constrained to the refined motion's subspace. `initialHomographies` (pixels) are the
-START_INITIAL start or give SUBSPACE's INIT_INITIAL t; empty when not used. */
+(params.refinementStart), the lowest objective kept; each plane's homography, with its covariance
+under the refined motion (sharedMotionCovariances) when `covariances`. `initialHomographies`
+(pixels) are the START_INITIAL start or give SUBSPACE's INIT_INITIAL t; empty when not used. */
 MethodResult estimateByRefinement(const std::vector<PlanePoints>& pixelPlanes,
                                   const std::vector<PlaneDlt>& dlts,
                                   const std::vector<Eigen::Matrix3d>& initialHomographies,
-                                  const RefineHomographiesParams& params);
+                                  const RefineHomographiesParams& params, bool covariances);
 
 //! The model test (RefineHomographiesReport::modelTest) from the planes' consistencies.
 struct ModelTest

@@ -121,6 +121,25 @@ Vector9d leastEigenvectorNear(const Matrix9d& N, const Vector9d& x)
     return Eigen::SelfAdjointEigenSolver<Matrix9d>(N).eigenvectors().col(0);
 }
 
+// sum_j A_j^T W(C_j) A_j over the plane's correspondences (the two rows of (11)), with
+// C_j = G_j Pi^0_j G_j^T at H the covariance of A_j h per unit pixel noise.
+template <class Weight>
+Matrix9d weightedRowSum(const PlanePoints& plane, const Eigen::Matrix3d& H, double s, double sp,
+                        Weight weight)
+{
+    const Eigen::Vector4d pi(s * s, s * s, sp * sp, sp * sp);
+    Matrix9d sum = Matrix9d::Zero();
+    for (int j = 0; j < plane.size(); j++)
+    {
+        const Eigen::Matrix<double, 2, 9> A = dltRows(plane.src.col(j), plane.dst.col(j));
+        const Eigen::Matrix<double, 2, 4> G =
+            dltResidualJacobian(H, plane.src.col(j), plane.dst.col(j));
+        const Eigen::Matrix2d W = weight(Eigen::Matrix2d(G * pi.asDiagonal() * G.transpose()));
+        sum.noalias() += A.transpose().lazyProduct(W.lazyProduct(A));
+    }
+    return sum;
+}
+
 } // namespace
 
 NullVector leastRightSingularVector(const Eigen::MatrixXd& B)
@@ -146,18 +165,9 @@ Eigen::MatrixXd nullVectorCovariance(const PlanePoints& plane, const Eigen::Matr
                                      const NullVector& null, double sigma, double s, double sp)
 {
     const Vector9d h = U * null.x;
-    const Eigen::Matrix3d H = unvecRowMajor(h);
-    const Eigen::Vector4d pi(s * s, s * s, sp * sp, sp * sp);
     // sum_j B_j^T M_j B_j with B_j = A_j U: the sum over the 9 x 9 A_j^T M_j A_j, then U^T . U.
-    Matrix9d middle9 = Matrix9d::Zero();
-    for (int j = 0; j < plane.size(); j++)
-    {
-        const Eigen::Matrix<double, 2, 9> Aj = dltRows(plane.src.col(j), plane.dst.col(j));
-        const Eigen::Matrix<double, 2, 4> G =
-            dltResidualJacobian(H, plane.src.col(j), plane.dst.col(j));
-        const Eigen::Matrix2d Mj = G * pi.asDiagonal() * G.transpose();
-        middle9.noalias() += Aj.transpose().lazyProduct(Mj.lazyProduct(Aj));
-    }
+    const Matrix9d middle9 = weightedRowSum(plane, unvecRowMajor(h), s, sp,
+                                            [](const Eigen::Matrix2d& C) { return C; });
     const Eigen::MatrixXd middle = U.transpose() * middle9 * U;
     return sigma * sigma * null.normalPinv * middle * null.normalPinv;
 }
@@ -175,25 +185,21 @@ double sampsonSum(const PlanePoints& plane, const Eigen::Matrix3d& H, double s, 
     return sum;
 }
 
+Matrix9d sampsonInformation(const PlanePoints& plane, const Vector9d& h, double s, double sp)
+{
+    return weightedRowSum(plane, unvecRowMajor(h), s, sp, [](const Eigen::Matrix2d& C) {
+        return C.determinant() > 0 ? Eigen::Matrix2d(C.inverse()) : Eigen::Matrix2d::Zero();
+    });
+}
+
 Vector9d sampsonRefinedHomography(const PlanePoints& plane, const Vector9d& h0, double s,
                                   double sp, double& sampson, int iterations)
 {
-    const Eigen::Vector4d pi(s * s, s * s, sp * sp, sp * sp);
     Vector9d h = h0.normalized();
     sampson = sampsonSum(plane, unvecRowMajor(h), s, sp);
     for (int it = 0; it < iterations; it++)
     {
-        const Eigen::Matrix3d H = unvecRowMajor(h);
-        Matrix9d N = Matrix9d::Zero();
-        for (int j = 0; j < plane.size(); j++)
-        {
-            const Eigen::Matrix<double, 2, 9> A = dltRows(plane.src.col(j), plane.dst.col(j));
-            const Eigen::Matrix<double, 2, 4> G =
-                dltResidualJacobian(H, plane.src.col(j), plane.dst.col(j));
-            const Eigen::Matrix2d C = G * pi.asDiagonal() * G.transpose();
-            if (C.determinant() > 0)
-                N.noalias() += A.transpose().lazyProduct(C.inverse().lazyProduct(A));
-        }
+        const Matrix9d N = sampsonInformation(plane, h, s, sp);
         const Vector9d next = leastEigenvectorNear(N, h);
         const double cost = sampsonSum(plane, unvecRowMajor(next), s, sp);
         if (!(cost < sampson))

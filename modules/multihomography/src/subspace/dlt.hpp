@@ -63,6 +63,13 @@ Eigen::MatrixXd nullVectorCovariance(const PlanePoints& plane, const Eigen::Matr
 DLT estimate (first order), which gives the noise estimate of planeSigma. */
 double sampsonSum(const PlanePoints& plane, const Eigen::Matrix3d& H, double s, double sp);
 
+/** The Gauss-Newton matrix of the plane's Sampson error at h, in the coordinates of `plane`:
+\f$N = \sum_j A_j^T (G_j \Pi^0_j G_j^T)^{-1} A_j\f$ (the two rows of (11), \f$\Pi^0_j\f$ as in
+sampsonSum), each \f$G_j\f$ at h. Divided by \f$\sigma^2\f$ it is the first-order (Fisher)
+information of the plane's points about h when both views carry i.i.d. noise of \f$\sigma\f$
+pixels. A correspondence whose \f$G_j \Pi^0_j G_j^T\f$ is singular adds nothing. */
+Matrix9d sampsonInformation(const PlanePoints& plane, const Vector9d& h, double s, double sp);
+
 /** The homography minimizing the Sampson error of the plane (approximately: iteratively
 reweighted DLT, each iteration the least eigenvector of \f$\sum_j A_j^T C_j^{-1} A_j\f$ with
 \f$C_j = G_j \Pi^0_j G_j^T\f$ at the previous estimate, the two rows of (11)), starting at h.

@@ -14,6 +14,7 @@
 #include "subspace/transfer_step.hpp"
 #include "subspace/translation.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
 namespace cv { namespace multihomography { namespace detail {
@@ -310,27 +311,6 @@ SubspaceFit fitSubspace(const JointProblem& p, const std::vector<PlaneDlt>& dlts
     return fit;
 }
 
-// The first-order covariance of x (h = U x, the subspace given) at the noise level sigma: that
-// of the constrained DLT (Appendix D with U), or after the transfer step the inverse of the
-// information of (18) restricted to the subspace, on the complement of x.
-Eigen::MatrixXd subspaceCovariance(const SubspaceFit& fit, const PlaneDlt& d, int i,
-                                   double sigma)
-{
-    const double s = d.frame.s(), sp = d.frame.sp();
-    if (!fit.transferred)
-        return nullVectorCovariance(d.points, fit.Uown[i], fit.sub[i], sigma, s, sp);
-    const LinearizedTransfer lt = linearizeTransfer(d.points, fit.hOwn[i], 1.0, s, sp);
-    if (!lt.ok)
-        return nullVectorCovariance(d.points, fit.Uown[i],
-                                    subspaceConstrainedDlt(d.points, fit.Uown[i]), sigma, s, sp);
-    // M x = 0 (N h_own = 0), so M + c x x^T is invertible and its inverse is M^+ + x x^T / c.
-    const Eigen::MatrixXd M = fit.Uown[i].transpose() * lt.information * fit.Uown[i];
-    const Eigen::VectorXd& x = fit.x[i];
-    const double c = M.trace() / 3;
-    const Eigen::MatrixXd xx = x * x.transpose();
-    return sigma * sigma * (Eigen::MatrixXd((M + c * xx).inverse()) - xx / c);
-}
-
 // Step 8 and what the report shows of SUBSPACE: each plane's constrained homography with its
 // covariance, or its own DLT when it does not share the motion found.
 MethodResult subspaceResult(const JointProblem& p, const std::vector<PlaneDlt>& dlts,
@@ -351,6 +331,7 @@ MethodResult subspaceResult(const JointProblem& p, const std::vector<PlaneDlt>& 
         return r;
     const double kThreshold = consistencyThreshold();
     r.estimates.resize(n);
+    std::vector<bool> shares(n);
     for (int i = 0; i < n; i++)
     {
         const PlaneDlt& d = dlts[i];
@@ -359,21 +340,27 @@ MethodResult subspaceResult(const JointProblem& p, const std::vector<PlaneDlt>& 
         // found: it keeps its own DLT, and the status says so.
         const Eigen::Vector3d sv =
             Eigen::JacobiSVD<Eigen::Matrix3d>(unvecRowMajor(fit.hOwn[i])).singularValues();
-        if (!(sv[2] > 1e-3 * sv[0]) || fit.consistency[i] > kThreshold)
+        shares[i] = sv[2] > 1e-3 * sv[0] && !(fit.consistency[i] > kThreshold);
+        if (!shares[i])
         {
             r.status |= REFINE_HOMOGRAPHIES_INCONSISTENT_PLANE;
             r.estimates[i] = inFrame(dltEstimate(d.points, d.dlt, d.frame, p.nl.sigma[i]),
-                                     d.frame, Frame::pixels());
+                                     d.frame, p.f);
             continue;
         }
-        HomographyEstimate e;
-        e.h = fit.U * fit.x[i];
-        e.covariance.setZero();
-        if (output == JointOutput::COVARIANCES)
-            e.covariance = fit.U * subspaceCovariance(fit, d, i, p.nl.sigma[i]) *
-                           fit.U.transpose();
-        r.estimates[i] = inFrame(e, p.f, Frame::pixels());
+        r.estimates[i].h = (fit.U * fit.x[i]).normalized();
+        r.estimates[i].covariance.setZero();
     }
+    if (output == JointOutput::COVARIANCES)
+    {
+        SharedMotion m;
+        m.a = fit.U.col(0);
+        m.t = fit.core.model.t;
+        m.aTangent = tangentOffSubspace(m.a, m.t);
+        sharedMotionCovariances(dlts, p.f, p.nl.sigma, m, shares, r.estimates);
+    }
+    for (HomographyEstimate& e : r.estimates)
+        e = inFrame(e, p.f, Frame::pixels());
     return r;
 }
 
@@ -396,8 +383,11 @@ JointEstimate singleResult(const JointProblem& p, const SingleHomographyTest& si
     j.result.hasFrame = true;
     j.result.frame = p.f;
     const double sigma = std::sqrt(single.jointSampson / std::max(1, 2 * p.all.size() - 8));
-    j.result.estimates.assign(p.h.size(), inFrame(dltEstimate(p.all, single.joint, p.f, sigma),
-                                                  p.f, Frame::pixels()));
+    HomographyEstimate e = dltEstimate(p.all, single.joint, p.f, sigma);
+    // Every plane receives this one estimate: fully correlated.
+    const Eigen::SelfAdjointEigenSolver<Matrix9d> eig(e.covariance);
+    e.shared = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+    j.result.estimates.assign(p.h.size(), inFrame(e, p.f, Frame::pixels()));
     return j;
 }
 

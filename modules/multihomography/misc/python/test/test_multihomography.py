@@ -418,6 +418,7 @@ class multihomography_api_test(MultihomographyTestCase):
         self.assertTrue(is_empty(p.cameraMatrix1) and is_empty(p.cameraMatrix2))
         self.assertEqual(p.modelSignificance, 1e-3)
         self.assertIs(p.independentIfRejected, False)
+        self.assertIs(p.jointCovariance, False)
 
     def test_refinement_params_round_trip(self):
         p = cv.RefineHomographiesParams()
@@ -498,7 +499,7 @@ class multihomography_api_test(MultihomographyTestCase):
         for name in ("t", "subspace", "normalization", "objective", "iterations", "initialization",
                      "objectiveFromHomographies", "objectiveFromEpipole", "objectiveFromInitial",
                      "sigmas", "covariances", "planeConsistency", "status", "message", "modelTest",
-                     "modelTestDof", "modelTestPValue"):
+                     "modelTestDof", "modelTestPValue", "jointCovariance"):
             self.assertTrue(hasattr(r, name), name)
         self.assertTrue(is_empty(r.t) and is_empty(r.subspace))
         self.assertTrue(len(r.normalization) == 0 and len(r.covariances) == 0 and len(r.sigmas) == 0)
@@ -729,6 +730,29 @@ class multihomography_results_test(MultihomographyTestCase):
             for method in (cv.REFINE_HOMOGRAPHIES_BUNDLE, cv.REFINE_HOMOGRAPHIES_ML):
                 with self.subTest(method=method, start=start):
                     self._bundle_and_ml(method, start)
+
+    def test_joint_covariance(self):
+        src, dst = shared_scene()[:2]
+        n = len(src)
+        for method in (cv.REFINE_HOMOGRAPHIES_DLT, cv.REFINE_HOMOGRAPHIES_BUNDLE):
+            with self.subTest(method=method):
+                p = cv.RefineHomographiesParams()
+                p.method = method
+                err, Hs, r = cv.refineHomographiesWithReport(src, dst, params=p)
+                self.assertTrue(is_empty(r.jointCovariance))  # not asked for
+                p.jointCovariance = True
+                err, Hs, r = cv.refineHomographiesWithReport(src, dst, params=p)
+                C = r.jointCovariance
+                self.assertTrue(C.shape == (9 * n, 9 * n) and C.dtype == np.float64)
+                self.assert_close(C, C.T, 1e-12, "joint covariance symmetry")
+                for i in range(n):  # the diagonal blocks are the per-plane covariances
+                    self.assertTrue(np.array_equal(C[9 * i:9 * i + 9, 9 * i:9 * i + 9],
+                                                   r.covariances[i]))
+                off = np.abs(C[0:9, 9:18]).max()
+                if method == cv.REFINE_HOMOGRAPHIES_DLT:
+                    self.assertEqual(off, 0.0)  # independent planes
+                else:  # correlated through the shared motion
+                    self.assertGreater(off, 1e-6 * np.abs(C[0:9, 0:9]).max())
 
     def test_calibrated_bundle_reports_the_motion(self):
         scene = shared_scene()

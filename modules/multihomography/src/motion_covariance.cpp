@@ -1,0 +1,143 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// The first-order covariance of the homographies of planes that share one motion, with the
+// uncertainty of the motion itself.
+
+#include "precomp.hpp"
+#include "estimate.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/QR>
+
+namespace cv { namespace multihomography { namespace detail {
+
+namespace {
+
+// [a, t kron I_3]: h_i = Ua (c_i, w_i).
+Matrix94d motionSpan(const SharedMotion& m)
+{
+    Matrix94d Ua;
+    Ua.col(0) = m.a;
+    Ua.rightCols<3>() = translationBasis(m.t);
+    return Ua;
+}
+
+// The orthonormal complement of the columns of X (k of them, full rank) in R^rows.
+Eigen::MatrixXd complementOf(const Eigen::MatrixXd& X)
+{
+    const Eigen::HouseholderQR<Eigen::MatrixXd> qr(X);
+    const Eigen::MatrixXd Q = qr.householderQ();
+    return Q.rightCols(X.rows() - X.cols());
+}
+
+// The pseudo-inverse square root R (R R^T = S^+) of a symmetric positive semidefinite S,
+// eigenvalues below 1e-12 of the largest treated as zero.
+Eigen::MatrixXd inverseSquareRoot(const Eigen::MatrixXd& S)
+{
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(S);
+    const Eigen::VectorXd& l = eig.eigenvalues();
+    const double largest = l.size() ? l.maxCoeff() : 0.0;
+    Eigen::VectorXd d = Eigen::VectorXd::Zero(l.size());
+    for (Eigen::Index k = 0; k < l.size(); k++)
+        if (l[k] > 1e-12 * largest)
+            d[k] = 1 / std::sqrt(l[k]);
+    return eig.eigenvectors() * d.asDiagonal();
+}
+
+// One sharing plane linearized: its homography moves by G (9 x g) dtheta_g + L dtheta_i, with
+// dtheta_g the motion's unknowns and dtheta_i the plane's 3, and its information is F.
+struct PlaneBlocks
+{
+    Eigen::MatrixXd G;
+    Eigen::Matrix<double, 9, 3> L;
+    Matrix9d F;
+    Eigen::MatrixXd Mgl;         // G^T F L
+    Eigen::Matrix3d Dinv;        // (L^T F L)^-1
+};
+
+} // namespace
+
+Eigen::MatrixXd tangentOffSubspace(const Vector9d& a, const Eigen::Vector3d& t)
+{
+    SharedMotion m;
+    m.a = a;
+    m.t = t.normalized();
+    return complementOf(motionSpan(m));
+}
+
+/* The model H_i = c_i A + t w_i^T at the solution. Its unknowns: the motion (A along aTangent,
+t along the two directions b_1, b_2 orthogonal to it; t's own direction and A's components in
+span[a, t kron I_3] only rescale or re-parametrize the planes) and, per plane, (c_i, w_i) off
+their current value x_i (the direction x_i only rescales h_i). Linearized,
+
+  dh_i = G_i dtheta_g + L_i dtheta_i,  G_i = [c_i aTangent, (I_3 kron w_i) b_1, (I_3 kron w_i) b_2],
+                                       L_i = [a, t kron I_3] (complement of x_i in R^4),
+
+and the information of the points about theta is sum_i J_i^T F_i J_i with F_i the plane's Sampson
+information projected off h_i (its scale carries none). Eliminating the per-plane unknowns (Schur
+complement): S = sum_i G_i^T F_i G_i - M_i D_i^-1 M_i^T with M_i = G_i^T F_i L_i, D_i = L_i^T F_i L_i,
+and dtheta_g ~ N(0, S^-1); given dtheta_g, dtheta_i ~ N(-D_i^-1 M_i^T dtheta_g, D_i^-1), independently
+across planes. So dh_i = B_i dtheta_g + L_i e_i with B_i = G_i - L_i D_i^-1 M_i^T:
+
+  cov(h_i) = B_i S^-1 B_i^T + L_i D_i^-1 L_i^T,   cov(h_i, h_j) = B_i S^-1 B_j^T,
+
+all projected off h_i (unit norm). `shared` = P_i B_i R with R R^T = S^-1. */
+void sharedMotionCovariances(const std::vector<PlaneDlt>& dlts, const Frame& f,
+                             const std::vector<double>& sigmas, const SharedMotion& motion,
+                             const std::vector<bool>& shares, Estimates& estimates)
+{
+    const int n = (int)estimates.size();
+    SharedMotion m = motion;
+    m.t.normalize();
+    const Matrix94d Ua = motionSpan(m);
+    const Eigen::Matrix<double, 3, 2> tPerp = complementOf(m.t);
+    const int k = (int)m.aTangent.cols(), g = k + 2;
+    const Eigen::ColPivHouseholderQR<Matrix94d> spanQr(Ua);
+
+    std::vector<PlaneBlocks> blocks(n);
+    Eigen::MatrixXd S = Eigen::MatrixXd::Zero(g, g);
+    for (int i = 0; i < n; i++)
+    {
+        if (!shares[i])
+            continue;
+        const Vector9d& h = estimates[i].h;
+        const Eigen::Vector4d x = spanQr.solve(h);
+        PlaneBlocks& b = blocks[i];
+        b.G.resize(9, g);
+        b.G.leftCols(k) = x[0] * m.aTangent;
+        b.G.rightCols(2) = planeBasis(x.tail<3>()) * tPerp;
+        b.L = Ua * complementOf(x.normalized());
+        // The plane's information in the joint frame: h_own = K h, so F = K^T F_own K.
+        const PlaneDlt& d = dlts[i];
+        const Matrix9d K = frameChange(f, d.frame);
+        const Matrix9d Fown =
+            sampsonInformation(d.points, K * h, d.frame.s(), d.frame.sp());
+        const Matrix9d P = Matrix9d::Identity() - h * h.transpose();
+        b.F = P * (K.transpose() * Fown * K) * P / (sigmas[i] * sigmas[i]);
+        b.Mgl = b.G.transpose() * b.F * b.L;
+        const Eigen::Matrix3d D = b.L.transpose() * b.F * b.L;
+        b.Dinv = inverseSquareRoot(D);
+        b.Dinv = b.Dinv * b.Dinv.transpose();
+        S += b.G.transpose() * b.F * b.G - b.Mgl * b.Dinv * b.Mgl.transpose();
+    }
+    const Eigen::MatrixXd R = inverseSquareRoot(0.5 * (S + S.transpose()));
+    for (int i = 0; i < n; i++)
+    {
+        HomographyEstimate& e = estimates[i];
+        if (!shares[i])
+        {
+            e.shared = Eigen::MatrixXd::Zero(9, g);
+            continue;
+        }
+        const PlaneBlocks& b = blocks[i];
+        const Matrix9d P = Matrix9d::Identity() - e.h * e.h.transpose();
+        const Eigen::MatrixXd B = b.G - b.L * b.Dinv * b.Mgl.transpose();
+        e.shared = P * B * R;
+        const Eigen::Matrix<double, 9, 3> PL = P * b.L;
+        e.covariance = e.shared * e.shared.transpose() + PL * b.Dinv * PL.transpose();
+    }
+}
+
+}}} // namespace cv::multihomography::detail
