@@ -140,7 +140,7 @@ const char* statusMessage(int status)
 }
 
 
-// `covariances`: SUBSPACE, BUNDLE and ML compute their covariances only for the report.
+// `covariances`: SUBSPACE, RANK4, BUNDLE and ML compute their covariances only for the report.
 MethodResult runMethod(const std::vector<PlanePoints>& planes, const std::vector<PlaneDlt>& dlts,
                        const std::vector<Eigen::Matrix3d>& initial,
                        const RefineHomographiesParams& params, bool covariances)
@@ -150,7 +150,7 @@ MethodResult runMethod(const std::vector<PlanePoints>& planes, const std::vector
     case REFINE_HOMOGRAPHIES_DLT:
         return estimateDltMethod(dlts);
     case REFINE_HOMOGRAPHIES_RANK4:
-        return estimateRank4(jointProblem(planes, dlts), dlts);
+        return estimateRank4(jointProblem(planes, dlts), dlts, covariances);
     case REFINE_HOMOGRAPHIES_BUNDLE:
     case REFINE_HOMOGRAPHIES_ML:
         return estimateByRefinement(planes, dlts, initial, params, covariances);

@@ -149,15 +149,16 @@ void print(const char* label, int method, const Consistency& c)
     for (size_t i = 0; i < c.nees.size(); i++)
         std::printf(" %.3f", c.nees[i]);
     std::printf("; stacked %.2f (rank %d)", c.jointNees, c.jointRank);
-    if (method != REFINE_HOMOGRAPHIES_DLT)
+    if (method != REFINE_HOMOGRAPHIES_DLT && method != REFINE_HOMOGRAPHIES_RANK4)
         std::printf("; median error of t %.2f deg", c.tAngleMedian);
     std::printf("\n");
 }
 
-// Three distinct planes in front of a camera that moves sideways (good parallax, so the motion
-// is well determined), `points` each, and optionally a small far plane (1/6 of the width, off
-// to the side, about 50 pixels across).
-SyntheticScene distinctPlanes(double sigma, int points, bool smallFarPlane, unsigned seed)
+// Three (or five) distinct planes in front of a camera that moves sideways (good parallax, so
+// the motion is well determined), `points` each, and optionally a small far plane (1/6 of the
+// width, off to the side, about 50 pixels across).
+SyntheticScene distinctPlanes(double sigma, int points, bool smallFarPlane, unsigned seed,
+                              bool five = false)
 {
     std::mt19937_64 rng(seed);
     const Matx33d K(800, 0, 0, 0, 800, 0, 0, 0, 1);
@@ -168,7 +169,13 @@ SyntheticScene distinctPlanes(double sigma, int points, bool smallFarPlane, unsi
     const std::vector<PlaneSpec> big = {{Vec3d(0, 0, -1), Vec3d(0, 0, 10)},
                                         {Vec3d(s, 0, -c), Vec3d(-3, 0.5, 11)},
                                         {Vec3d(0, -s, -c), Vec3d(2.5, -1, 9)}};
-    SyntheticScene sc = buildScene(K, R, t, big, points, 2.0, sigma, rng);
+    std::vector<PlaneSpec> planes = big;
+    if (five)
+    {
+        planes.push_back({Vec3d(-0.5, 0.3, -0.81), Vec3d(0, 3.5, 12)});
+        planes.push_back({Vec3d(0.4, 0.5, -0.77), Vec3d(0.5, -3.5, 10)});
+    }
+    SyntheticScene sc = buildScene(K, R, t, planes, points, 2.0, sigma, rng);
     if (smallFarPlane)
     {
         const std::vector<PlaneSpec> small = {{Vec3d(0.3, 0.2, -0.93), Vec3d(5, 3.5, 12)}};
@@ -200,7 +207,10 @@ void expectConsistent(const char* label, const SyntheticScene& scene, int method
         EXPECT_EQ(8, c.rank[i]) << methodName(method) << " plane " << i;
         EXPECT_LT(c.outside[i], 1e-6) << methodName(method) << " plane " << i;
     }
-    const int jointRank = method == REFINE_HOMOGRAPHIES_DLT ? 8 * n : 3 * n + 7;
+    // RANK4: 4 of 9 dimensions per plane, less the n scales, plus the subspace's 4 x 5.
+    const int jointRank = method == REFINE_HOMOGRAPHIES_DLT     ? 8 * n
+                          : method == REFINE_HOMOGRAPHIES_RANK4 ? 3 * n + 20
+                                                                : 3 * n + 7;
     EXPECT_EQ(jointRank, c.jointRank) << methodName(method);
     if (looser < 0)
         EXPECT_NEAR(jointRank, c.jointNees, jointRank * tolerance) << methodName(method);
@@ -236,6 +246,17 @@ TEST(MultiHomography_Covariance, matches_monte_carlo_with_a_small_far_plane)
     const SyntheticScene scene = distinctPlanes(1.0, 40, true, 5);
     for (int m : {REFINE_HOMOGRAPHIES_BUNDLE, REFINE_HOMOGRAPHIES_ML})
         expectConsistent("with a small far plane, sigma 1", scene, m, 300, 0.10, 3, 0.25);
+}
+
+// RANK4 on five distinct planes: its covariance, the DLTs' carried through the projection, is
+// of rank 8 and matches (measured 8.06-8.78 over 1000 draws; 300 draws gave 9.03 on plane 0);
+// BUNDLE's on the same scene too (8.28-8.62).
+TEST(MultiHomography_Covariance, matches_monte_carlo_on_five_planes)
+{
+    const SyntheticScene scene = distinctPlanes(1.0, 40, false, 5, true);
+    expectConsistent("five distinct planes, sigma 1", scene, REFINE_HOMOGRAPHIES_RANK4, 1000,
+                     0.10);
+    expectConsistent("five distinct planes, sigma 1", scene, REFINE_HOMOGRAPHIES_BUNDLE, 300, 0.10);
 }
 
 // Not run by default (--gtest_also_run_disabled_tests): the paper's protocol (Sect. 5.1.1,

@@ -279,8 +279,8 @@ struct CV_EXPORTS_W_SIMPLE RefineHomographiesReport
     //! the inverse of the information of all planes' points about the shared motion and the
     //! planes (the Gold Standard's, to first order), evaluated at the returned homographies, so
     //! it includes the uncertainty of the motion; a plane that does not share the motion
-    //! (INCONSISTENT_PLANE) has its DLT's. RANK4: the DLT's projected onto the subspace (rank 3,
-    //! the subspace taken as exact). With SINGLE_HOMOGRAPHY, the joint DLT's.
+    //! (INCONSISTENT_PLANE) has its DLT's. RANK4: the DLTs' carried through the projection, the
+    //! uncertainty of the projection included. With SINGLE_HOMOGRAPHY, the joint DLT's.
     //! @note First-order: it describes the error only while the motion is well determined.
     //! When the translation is uncertain by more than a few degrees (nearly parallel planes,
     //! strong noise) the error is larger and less Gaussian than it says (doc/method.md,
@@ -289,9 +289,9 @@ struct CV_EXPORTS_W_SIMPLE RefineHomographiesReport
     //! With RefineHomographiesParams::jointCovariance, the 9n x 9n CV_64F first-order
     //! covariance of all the returned homographies stacked (plane by plane, each vectorized
     //! as in `covariances`, whose blocks lie on its diagonal): the planes that share the motion
-    //! are correlated through it (rank 3n + 7 for n such planes, 3n + 5 calibrated). The
-    //! off-diagonal blocks are zero for DLT, RANK4 and planes with their own DLT. Empty
-    //! otherwise.
+    //! are correlated through it (rank 3n + 7 for n such planes, 3n + 5 calibrated), and
+    //! RANK4's through the projection. The off-diagonal blocks are zero for DLT and for planes
+    //! with their own DLT. Empty otherwise.
     CV_PROP_RW Mat jointCovariance;
     //! Per plane, how much the subspace costs it: the increase of its Sampson error from its
     //! own minimum (see `sigmas`) to the subspace-constrained homography, over

@@ -426,7 +426,62 @@ MethodResult estimateSubspaceMethod(const JointProblem& p, const std::vector<Pla
     return j.result;
 }
 
-MethodResult estimateRank4(const JointProblem& p, const std::vector<PlaneDlt>& dlts)
+namespace {
+
+// RANK4's first-order covariances. With H = [h_1 ... h_n] = sum_k s_k u_k v_k^T (9 x n) and
+// P = sum_{k <= 4} u_k u_k^T, a perturbation dH moves u_k (k <= 4) towards each u_l (l > 4) by
+//   c_kl = (s_k u_l^T dH v_k + s_l u_k^T dH v_l) / (s_k^2 - s_l^2)
+// (the first-order perturbation of singular vectors; s_l = 0 and no v_l beyond n), so that
+// dP = sum_{k <= 4 < l} c_kl (u_l u_k^T + u_k u_l^T), and h'_i = P h_i moves by
+// sum_j T_ij dh_j with
+//   T_ij = sum_{k <= 4 < l} (u_l (u_k^T h_i) + u_k (u_l^T h_i))
+//                           (s_k V_jk u_l^T + s_l V_jl u_k^T) / (s_k^2 - s_l^2) + [i = j] P.
+// The dh_j are independent with the DLTs' covariances C_j: cov(h'_i, h'_k) = sum_j T_ij C_j T_kj^T,
+// all of it carried by `shared` = [T_i1 C_1^1/2, ..., T_in C_n^1/2].
+void rank4Covariances(const std::vector<Vector9d>& h, const std::vector<Matrix9d>& C,
+                      const Eigen::JacobiSVD<Eigen::MatrixXd>& svd, Estimates& estimates)
+{
+    const int n = (int)h.size();
+    const Matrix9d U = svd.matrixU();
+    const Eigen::MatrixXd& V = svd.matrixV();
+    const Eigen::VectorXd& sv = svd.singularValues();
+    const int m = (int)sv.size();  // min(9, n)
+    const Matrix9d P = U.leftCols<4>() * U.leftCols<4>().transpose();
+    std::vector<Matrix9d> roots(n);
+    for (int j = 0; j < n; j++)
+    {
+        const Eigen::SelfAdjointEigenSolver<Matrix9d> eig(C[j]);
+        roots[j] = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+    }
+    for (int i = 0; i < n; i++)
+    {
+        const Vector9d c = U.transpose() * h[i];  // u_k^T h_i
+        HomographyEstimate& e = estimates[i];
+        e.shared.resize(9, 9 * n);
+        for (int j = 0; j < n; j++)
+        {
+            Matrix9d T = i == j ? P : Matrix9d::Zero();
+            for (int k = 0; k < 4; k++)
+                for (int l = 4; l < 9; l++)
+                {
+                    const double sl = l < m ? sv[l] : 0.0, vjl = l < m ? V(j, l) : 0.0;
+                    const double d = sv[k] * sv[k] - sl * sl;
+                    if (!(d > 0))
+                        continue;
+                    const Vector9d left = U.col(l) * c[k] + U.col(k) * c[l];
+                    const Vector9d right = (sv[k] * V(j, k) * U.col(l) + sl * vjl * U.col(k)) / d;
+                    T.noalias() += left * right.transpose();
+                }
+            e.shared.middleCols<9>(9 * j) = T * roots[j];
+        }
+        e.covariance = e.shared * e.shared.transpose();
+    }
+}
+
+} // namespace
+
+MethodResult estimateRank4(const JointProblem& p, const std::vector<PlaneDlt>& dlts,
+                           bool covariances)
 {
     const SingleHomographyTest single = singleTest(p, dlts);
     if (single.keptAgainstSeparate())
@@ -444,18 +499,27 @@ MethodResult estimateRank4(const JointProblem& p, const std::vector<PlaneDlt>& d
     Eigen::MatrixXd H(9, n);
     for (int i = 0; i < n; i++)
         H.col(i) = p.h[i];
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(H, Eigen::ComputeThinU);
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(H, Eigen::ComputeFullU | Eigen::ComputeThinV);
     const Matrix94d U = svd.matrixU().leftCols<4>();
     const Matrix9d P = U * U.transpose();
     r.subspace = U;
+    r.estimates.resize(n);
     for (int i = 0; i < n; i++)
     {
-        HomographyEstimate e;
-        e.h = P * p.h[i];
-        e.covariance = P * (p.cov[i] * (p.nl.sigma[i] * p.nl.sigma[i] /
-                                        (p.nl.weightSigma[i] * p.nl.weightSigma[i]))) * P;
-        r.estimates.push_back(inFrame(e, p.f, Frame::pixels()));
+        r.estimates[i].h = P * p.h[i];
+        r.estimates[i].covariance.setZero();
     }
+    if (covariances)
+    {
+        // The DLTs' covariances at the reported noise levels (p.cov is at the weights' levels).
+        std::vector<Matrix9d> C(n);
+        for (int i = 0; i < n; i++)
+            C[i] = p.cov[i] * (p.nl.sigma[i] * p.nl.sigma[i] /
+                               (p.nl.weightSigma[i] * p.nl.weightSigma[i]));
+        rank4Covariances(p.h, C, svd, r.estimates);
+    }
+    for (HomographyEstimate& e : r.estimates)
+        e = inFrame(e, p.f, Frame::pixels());
     return r;
 }
 

@@ -64,8 +64,10 @@ MethodResult estimateSubspaceMethod(const JointProblem& p, const std::vector<Pla
                                    const RefineHomographiesParams& params, bool covariances);
 
 //! RANK4: the homographies projected on the span of their 4 leading left singular vectors
-//! (Shashua & Avidan), or one homography for all planes when step 3's first test keeps it.
-MethodResult estimateRank4(const JointProblem& p, const std::vector<PlaneDlt>& dlts);
+//! (Shashua & Avidan), or one homography for all planes when step 3's first test keeps it;
+//! with `covariances`, their first-order covariances through the projection.
+MethodResult estimateRank4(const JointProblem& p, const std::vector<PlaneDlt>& dlts,
+                           bool covariances);
 
 }}} // namespace cv::multihomography::detail
 
