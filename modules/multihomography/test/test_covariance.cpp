@@ -259,6 +259,19 @@ TEST(MultiHomography_Covariance, matches_monte_carlo_on_five_planes)
     expectConsistent("five distinct planes, sigma 1", scene, REFINE_HOMOGRAPHIES_BUNDLE, 300, 0.10);
 }
 
+// Two planes: t from the epipole only (measured 8.39 and 9.12 for BUNDLE, 300 draws; the
+// stacked errors 14.15 against rank 13).
+TEST(MultiHomography_Covariance, matches_monte_carlo_on_two_planes)
+{
+    SyntheticScene scene = distinctPlanes(1.0, 40, false, 5);
+    for (std::vector<Mat>* v : {&scene.srcPoints, &scene.dstPoints, &scene.cleanSrc,
+                                &scene.cleanDst, &scene.homographies})
+        v->resize(2);
+    scene.sigmas.resize(2);
+    for (int m : {REFINE_HOMOGRAPHIES_SUBSPACE, REFINE_HOMOGRAPHIES_BUNDLE})
+        expectConsistent("two planes, sigma 1", scene, m, 300, 0.15);
+}
+
 // Not run by default (--gtest_also_run_disabled_tests): the paper's protocol (Sect. 5.1.1,
 // 3 planes of 20 points), 20 scenes, 200 draws each, where the translation is often
 // weakly determined: prints each scene's NEES per plane and the median error of t.
