@@ -47,12 +47,11 @@ Eigen::MatrixXd inverseSquareRoot(const Eigen::MatrixXd& S)
 }
 
 // One sharing plane linearized: its homography moves by G (9 x g) dtheta_g + L dtheta_i, with
-// dtheta_g the motion's unknowns and dtheta_i the plane's 3, and its information is F.
+// dtheta_g the motion's unknowns and dtheta_i the plane's 3; F is its information.
 struct PlaneBlocks
 {
     Eigen::MatrixXd G;
     Eigen::Matrix<double, 9, 3> L;
-    Matrix9d F;
     Eigen::MatrixXd Mgl;         // G^T F L
     Eigen::Matrix3d Dinv;        // (L^T F L)^-1
 };
@@ -115,12 +114,12 @@ void sharedMotionCovariances(const std::vector<PlaneDlt>& dlts, const Frame& f,
         const Matrix9d Fown =
             sampsonInformation(d.points, K * h, d.frame.s(), d.frame.sp());
         const Matrix9d P = Matrix9d::Identity() - h * h.transpose();
-        b.F = P * (K.transpose() * Fown * K) * P / (sigmas[i] * sigmas[i]);
-        b.Mgl = b.G.transpose() * b.F * b.L;
-        const Eigen::Matrix3d D = b.L.transpose() * b.F * b.L;
+        const Matrix9d F = P * (K.transpose() * Fown * K) * P / (sigmas[i] * sigmas[i]);
+        b.Mgl = b.G.transpose() * F * b.L;
+        const Eigen::Matrix3d D = b.L.transpose() * F * b.L;
         b.Dinv = inverseSquareRoot(D);
         b.Dinv = b.Dinv * b.Dinv.transpose();
-        S += b.G.transpose() * b.F * b.G - b.Mgl * b.Dinv * b.Mgl.transpose();
+        S += b.G.transpose() * F * b.G - b.Mgl * b.Dinv * b.Mgl.transpose();
     }
     const Eigen::MatrixXd R = inverseSquareRoot(0.5 * (S + S.transpose()));
     for (int i = 0; i < n; i++)
