@@ -373,6 +373,13 @@ SingleHomographyTest singleTest(const JointProblem& p, const std::vector<PlaneDl
                                 p.f.sp());
 }
 
+// R with R R^T = C for a covariance C (negative rounding in its eigenvalues taken as 0).
+Matrix9d squareRoot(const Matrix9d& C)
+{
+    const Eigen::SelfAdjointEigenSolver<Matrix9d> eig(C);
+    return eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+}
+
 // One homography for all planes: the DLT of all points, its covariance at the pooled noise.
 JointEstimate singleResult(const JointProblem& p, const SingleHomographyTest& single)
 {
@@ -384,9 +391,7 @@ JointEstimate singleResult(const JointProblem& p, const SingleHomographyTest& si
     j.result.frame = p.f;
     const double sigma = std::sqrt(single.jointSampson / std::max(1, 2 * p.all.size() - 8));
     HomographyEstimate e = dltEstimate(p.all, single.joint, p.f, sigma);
-    // Every plane receives this one estimate: fully correlated.
-    const Eigen::SelfAdjointEigenSolver<Matrix9d> eig(e.covariance);
-    e.shared = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+    e.shared = squareRoot(e.covariance);  // every plane receives this estimate: fully correlated
     j.result.estimates.assign(p.h.size(), inFrame(e, p.f, Frame::pixels()));
     return j;
 }
@@ -449,10 +454,7 @@ void rank4Covariances(const std::vector<Vector9d>& h, const std::vector<Matrix9d
     const Matrix9d P = U.leftCols<4>() * U.leftCols<4>().transpose();
     std::vector<Matrix9d> roots(n);
     for (int j = 0; j < n; j++)
-    {
-        const Eigen::SelfAdjointEigenSolver<Matrix9d> eig(C[j]);
-        roots[j] = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
-    }
+        roots[j] = squareRoot(C[j]);
     for (int i = 0; i < n; i++)
     {
         const Vector9d c = U.transpose() * h[i];  // u_k^T h_i
