@@ -16,14 +16,24 @@ option(MULTIHOMOGRAPHY_BUILD_SAMPLES "Build the sample programs" ON)
 # AddressSanitizer + UndefinedBehaviorSanitizer for the library objects, tests and samples
 # (scripts/sanitize.sh builds and runs the suite so).
 option(MH_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
-# libFuzzer target test/fuzz (clang only; implies ASan + UBSan; see test/fuzz/CMakeLists.txt).
-option(MH_FUZZ "Build the libFuzzer target fuzz_refine_homographies" OFF)
+# libFuzzer targets test/fuzz (clang only; see test/fuzz/CMakeLists.txt), built with the
+# sanitizers MH_FUZZ_SANITIZERS: "address,undefined" (the default), "address" (faster), or
+# "none" (fastest, finds only crashes, hangs and failed checks).
+option(MH_FUZZ "Build the libFuzzer targets fuzz_validation, _subspace, _refinement, _discovery"
+       OFF)
+set(MH_FUZZ_SANITIZERS "address,undefined" CACHE STRING
+    "Sanitizers of the MH_FUZZ build: address,undefined, address or none")
 
-if(MH_SANITIZE OR MH_FUZZ)
-    set(MH_SANITIZER_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer
-        -fno-sanitize-recover=undefined)
-    add_compile_options(${MH_SANITIZER_FLAGS})
+if(MH_SANITIZE OR (MH_FUZZ AND MH_FUZZ_SANITIZERS STREQUAL "address,undefined"))
+    add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                        -fno-sanitize-recover=undefined)
     add_link_options(-fsanitize=address,undefined)
+elseif(MH_FUZZ AND MH_FUZZ_SANITIZERS STREQUAL "address")
+    add_compile_options(-fsanitize=address -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address)
+elseif(MH_FUZZ AND NOT MH_FUZZ_SANITIZERS STREQUAL "none")
+    message(FATAL_ERROR "MH_FUZZ_SANITIZERS: expected address,undefined, address or none, got "
+                        "'${MH_FUZZ_SANITIZERS}'")
 endif()
 if(MH_FUZZ)
     if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

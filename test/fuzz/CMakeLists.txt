@@ -1,7 +1,13 @@
-# libFuzzer target of cv::refineHomographies (top-level option MH_FUZZ, clang only). The
-# top-level CMakeLists.txt compiles the library objects with -fsanitize=fuzzer-no-link and
-# ASan + UBSan in this configuration.
-add_executable(fuzz_refine_homographies ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_refine_homographies.cpp)
-target_link_libraries(fuzz_refine_homographies PRIVATE multihomography_objects)
-target_compile_options(fuzz_refine_homographies PRIVATE -fsanitize=fuzzer)
-target_link_options(fuzz_refine_homographies PRIVATE -fsanitize=fuzzer)
+# libFuzzer targets (top-level option MH_FUZZ, clang only), one per mhfuzz::Target of
+# fuzz_decode.hpp: fuzz_validation, fuzz_subspace, fuzz_refinement, fuzz_discovery. The
+# top-level CMakeLists.txt compiles the library objects with -fsanitize=fuzzer-no-link and the
+# sanitizers of MH_FUZZ_SANITIZERS in this configuration.
+foreach(target validation subspace refinement discovery)
+    string(TOUPPER ${target} upper)
+    add_executable(fuzz_${target} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_target.cpp)
+    target_include_directories(fuzz_${target} PRIVATE ${MH_MODULE_DIR}/src)
+    target_link_libraries(fuzz_${target} PRIVATE multihomography_objects)
+    target_compile_definitions(fuzz_${target} PRIVATE MH_FUZZ_TARGET=TARGET_${upper})
+    target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+endforeach()

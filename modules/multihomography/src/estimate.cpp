@@ -102,7 +102,7 @@ NoiseLevels noiseLevels(const std::vector<double>& sums, const std::vector<int>&
         nl.sigma.push_back(sigma);
         // Noise-free data give sigma = 0; the minimizers of (8) depend only on the relative
         // weights, so a floor (and 1 when everything is exact) keeps the weights finite.
-        nl.weightSigma.push_back(pooled > 0 ? std::max(sigma, 1e-6 * pooled) : 1.0);
+        nl.weightSigma.push_back(pooled > 0 ? std::max(sigma, kRelativeSigmaFloor * pooled) : 1.0);
     }
     return nl;
 }

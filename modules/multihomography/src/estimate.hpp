@@ -87,6 +87,10 @@ void sharedMotionCovariances(const std::vector<PlaneDlt>& dlts, const Frame& f,
                              const std::vector<double>& sigmas, const SharedMotion& motion,
                              const std::vector<bool>& shares, Estimates& estimates);
 
+//! Noise-free planes (sigma_i = 0) are weighted as if sigma_i were this fraction of the others'
+//! noise, so that weights and information stay finite.
+const double kRelativeSigmaFloor = 1e-6;
+
 struct NoiseLevels
 {
     std::vector<double> sigma;        // reported: sqrt(Sampson / (2p - 8)), pooled when p = 4

@@ -108,8 +108,10 @@ static Matx33d readHomography(InputArrayOfArrays hs, int i)
     return H;
 }
 
-std::vector<Eigen::Matrix3d> readInitialHomographies(InputArrayOfArrays initialHomographies,
-                                                     int numPlanes)
+// The caller's initial homographies (one invertible 3x3 per plane), for
+// REFINE_HOMOGRAPHIES_START_INITIAL and REFINE_HOMOGRAPHIES_INIT_INITIAL.
+static std::vector<Eigen::Matrix3d> readInitialHomographies(
+    InputArrayOfArrays initialHomographies, int numPlanes)
 {
     if (initialHomographies.empty())
         CV_Error(Error::StsBadArg, "initialHomographies: REFINE_HOMOGRAPHIES_START_INITIAL "
@@ -148,10 +150,12 @@ static void checkCriteria(const TermCriteria& c, const char* name)
                                      "finite epsilon >= 0", name));
 }
 
-std::vector<PlanePoints> readPlanes(InputArrayOfArrays srcPoints, InputArrayOfArrays dstPoints,
-                                    InputArrayOfArrays masks,
-                                    InputArrayOfArrays initialHomographies,
-                                    double inlierThreshold)
+// The per-plane point sets, checked, each plane's inliers kept.
+static std::vector<PlanePoints> readPlanes(InputArrayOfArrays srcPoints,
+                                           InputArrayOfArrays dstPoints,
+                                           InputArrayOfArrays masks,
+                                           InputArrayOfArrays initialHomographies,
+                                           double inlierThreshold)
 {
     const int n = countSets(srcPoints, "srcPoints");
     const int nDst = countSets(dstPoints, "dstPoints");
@@ -212,7 +216,8 @@ std::vector<PlanePoints> readPlanes(InputArrayOfArrays srcPoints, InputArrayOfAr
     return planes;
 }
 
-void validateParams(const RefineHomographiesParams& params, int n)
+// The fields of the parameters against the method and the number of planes.
+static void validateParams(const RefineHomographiesParams& params, int n)
 {
     const int m = params.method;
     if (m < REFINE_HOMOGRAPHIES_DLT || m > REFINE_HOMOGRAPHIES_ML)
@@ -275,6 +280,26 @@ void validateParams(const RefineHomographiesParams& params, int n)
                                        "can only come from the epipole; expected "
                                        "REFINE_HOMOGRAPHIES_INIT_EPIPOLE or _INIT_BOTH");
     }
+}
+
+RefineInput readRefineInput(InputArrayOfArrays srcPoints, InputArrayOfArrays dstPoints,
+                            InputArrayOfArrays masks, InputArrayOfArrays initialHomographies,
+                            const RefineHomographiesParams& params)
+{
+    RefineInput input;
+    input.planes =
+        readPlanes(srcPoints, dstPoints, masks, initialHomographies, params.inlierThreshold);
+    const int n = (int)input.planes.size();
+    validateParams(params, n);
+    const bool refine = params.method == REFINE_HOMOGRAPHIES_BUNDLE ||
+                        params.method == REFINE_HOMOGRAPHIES_ML;
+    const bool subspaceRuns = params.method == REFINE_HOMOGRAPHIES_SUBSPACE ||
+                              (refine && params.refinementStart ==
+                                             REFINE_HOMOGRAPHIES_START_SUBSPACE);
+    if ((refine && params.refinementStart == REFINE_HOMOGRAPHIES_START_INITIAL) ||
+        (subspaceRuns && (params.initialization & REFINE_HOMOGRAPHIES_INIT_INITIAL) && n >= 3))
+        input.initial = readInitialHomographies(initialHomographies, n);
+    return input;
 }
 
 void checkPlaneDetermined(double conditioning, int plane)

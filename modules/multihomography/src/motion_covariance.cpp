@@ -76,9 +76,10 @@ their current value x_i (the direction x_i only rescales h_i). Linearized,
 
 and the information of the points about theta is sum_i J_i^T F_i J_i with F_i the plane's Sampson
 information projected off h_i (its scale carries none). Eliminating the per-plane unknowns (Schur
-complement): S = sum_i G_i^T F_i G_i - M_i D_i^-1 M_i^T with M_i = G_i^T F_i L_i, D_i = L_i^T F_i L_i,
-and dtheta_g ~ N(0, S^-1); given dtheta_g, dtheta_i ~ N(-D_i^-1 M_i^T dtheta_g, D_i^-1), independently
-across planes. So dh_i = B_i dtheta_g + L_i e_i with B_i = G_i - L_i D_i^-1 M_i^T:
+complement): S = sum_i G_i^T F_i G_i - M_i D_i^-1 M_i^T with M_i = G_i^T F_i L_i,
+D_i = L_i^T F_i L_i, and dtheta_g ~ N(0, S^-1); given dtheta_g,
+dtheta_i ~ N(-D_i^-1 M_i^T dtheta_g, D_i^-1), independently across planes. So
+dh_i = B_i dtheta_g + L_i e_i with B_i = G_i - L_i D_i^-1 M_i^T:
 
   cov(h_i) = B_i S^-1 B_i^T + L_i D_i^-1 L_i^T,   cov(h_i, h_j) = B_i S^-1 B_j^T,
 
@@ -94,6 +95,23 @@ void sharedMotionCovariances(const std::vector<PlaneDlt>& dlts, const Frame& f,
     const Eigen::Matrix<double, 3, 2> tPerp = complementOf(m.t);
     const int k = (int)m.aTangent.cols(), g = k + 2;
     const Eigen::ColPivHouseholderQR<Matrix94d> spanQr(Ua);
+    // sigma_i = 0: the plane's points are fitted exactly (noise-free, or no redundancy in any
+    // plane). All zero: the covariances are zero, as the DLT's are at sigma = 0. Otherwise the
+    // floor of the weights (NoiseLevels::weightSigma) keeps the information finite.
+    double largest = 0;
+    for (int i = 0; i < n; i++)
+        if (shares[i])
+            largest = std::max(largest, sigmas[i]);
+    if (!(largest > 0))
+    {
+        for (int i = 0; i < n; i++)
+        {
+            estimates[i].shared = Eigen::MatrixXd::Zero(9, g);
+            if (shares[i])
+                estimates[i].covariance = Matrix9d::Zero();
+        }
+        return;
+    }
 
     std::vector<PlaneBlocks> blocks(n);
     Eigen::MatrixXd S = Eigen::MatrixXd::Zero(g, g);
@@ -114,7 +132,8 @@ void sharedMotionCovariances(const std::vector<PlaneDlt>& dlts, const Frame& f,
         const Matrix9d Fown =
             sampsonInformation(d.points, K * h, d.frame.s(), d.frame.sp());
         const Matrix9d P = Matrix9d::Identity() - h * h.transpose();
-        const Matrix9d F = P * (K.transpose() * Fown * K) * P / (sigmas[i] * sigmas[i]);
+        const double sigma = std::max(sigmas[i], kRelativeSigmaFloor * largest);
+        const Matrix9d F = P * (K.transpose() * Fown * K) * P / (sigma * sigma);
         b.Mgl = b.G.transpose() * F * b.L;
         const Eigen::Matrix3d D = b.L.transpose() * F * b.L;
         b.Dinv = inverseSquareRoot(D);

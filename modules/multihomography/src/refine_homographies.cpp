@@ -203,24 +203,12 @@ double refineWithReport(InputArrayOfArrays srcPoints, InputArrayOfArrays dstPoin
                         const RefineHomographiesParams& params, InputArrayOfArrays masks,
                         InputArrayOfArrays initialHomographies)
 {
-    const std::vector<PlanePoints> planes =
-        readPlanes(srcPoints, dstPoints, masks, initialHomographies, params.inlierThreshold);
+    const RefineInput input =
+        readRefineInput(srcPoints, dstPoints, masks, initialHomographies, params);
+    const std::vector<PlanePoints>& planes = input.planes;
     const int n = (int)planes.size();
-    validateParams(params, n);
-
-    const bool refine = params.method == REFINE_HOMOGRAPHIES_BUNDLE ||
-                        params.method == REFINE_HOMOGRAPHIES_ML;
-    // The caller's homographies start BUNDLE/ML (START_INITIAL) or give one t for (8)
-    // (INIT_INITIAL, n >= 3); either way `initial` is empty when they are not used.
-    const bool subspaceRuns = params.method == REFINE_HOMOGRAPHIES_SUBSPACE ||
-                              (refine && params.refinementStart ==
-                                             REFINE_HOMOGRAPHIES_START_SUBSPACE);
-    std::vector<Eigen::Matrix3d> initial;
-    if ((refine && params.refinementStart == REFINE_HOMOGRAPHIES_START_INITIAL) ||
-        (subspaceRuns && (params.initialization & REFINE_HOMOGRAPHIES_INIT_INITIAL) && n >= 3))
-        initial = readInitialHomographies(initialHomographies, n);
     const std::vector<PlaneDlt> dlts = perPlaneDlt(planes);
-    MethodResult result = runMethod(planes, dlts, initial, params, report != nullptr);
+    MethodResult result = runMethod(planes, dlts, input.initial, params, report != nullptr);
     if (somePlaneUndetermined(planes, result.sigmas))
         result.status |= REFINE_HOMOGRAPHIES_PLANE_UNDETERMINED;
     const ModelTest test = testModel(params, result.planeConsistency);

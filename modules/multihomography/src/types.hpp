@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace cv { namespace multihomography { namespace detail {
@@ -47,12 +48,14 @@ inline PlanePoints concatenatePlanes(const std::vector<PlanePoints>& planes)
     return all;
 }
 
-//! Symmetric transfer error of one correspondence: d(x', H x)^2 + d(x, H^-1 x')^2.
+//! Symmetric transfer error of one correspondence: d(x', H x)^2 + d(x, H^-1 x')^2; infinite
+//! when H or H^-1 maps the point to infinity or to 0 (0/0), as a nearly singular H can.
 inline double symmetricTransfer2(const Eigen::Matrix3d& H, const Eigen::Matrix3d& Hinv,
                                  const Eigen::Vector2d& x, const Eigen::Vector2d& xp)
 {
-    return ((H * x.homogeneous()).hnormalized() - xp).squaredNorm() +
-           ((Hinv * xp.homogeneous()).hnormalized() - x).squaredNorm();
+    const double e2 = ((H * x.homogeneous()).hnormalized() - xp).squaredNorm() +
+                      ((Hinv * xp.homogeneous()).hnormalized() - x).squaredNorm();
+    return std::isnan(e2) ? std::numeric_limits<double>::infinity() : e2;
 }
 
 //! `sum` plus the symmetric transfer errors of all of a plane's correspondences, added in their

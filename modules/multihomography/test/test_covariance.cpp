@@ -219,6 +219,46 @@ void expectConsistent(const char* label, const SyntheticScene& scene, int method
 const int kMethods[] = {REFINE_HOMOGRAPHIES_DLT, REFINE_HOMOGRAPHIES_SUBSPACE,
                         REFINE_HOMOGRAPHIES_BUNDLE, REFINE_HOMOGRAPHIES_ML};
 
+// Every plane with exactly 4 points: no redundancy, so the noise is unknown (sigmas 0) and the
+// covariances are zero, as the DLT's are; they came out NaN for the joint methods before
+// (found by fuzz_subspace). One noise-free plane among noisy ones keeps them finite.
+TEST(MultiHomography_Covariance, zero_or_finite_where_a_plane_is_fitted_exactly)
+{
+    SyntheticScene scene = distinctPlanes(1.0, 4, false, 3);
+    RefineHomographiesParams params;
+    params.jointCovariance = true;
+    for (int m : kMethods)
+    {
+        params.method = m;
+        std::vector<Mat> H;
+        RefineHomographiesReport report;
+        refineHomographies(scene.srcPoints, scene.dstPoints, H, report, params);
+        ASSERT_EQ(3u, report.covariances.size()) << methodName(m);
+        for (int i = 0; i < 3; i++)
+        {
+            EXPECT_EQ(0.0, report.sigmas[i]) << methodName(m);
+            // (NORM_INF of a NaN matrix is 0: checkRange first.)
+            EXPECT_TRUE(cv::checkRange(report.covariances[i])) << methodName(m) << " " << i;
+            EXPECT_EQ(0.0, cv::norm(report.covariances[i], NORM_INF)) << methodName(m) << i;
+        }
+        EXPECT_TRUE(cv::checkRange(report.jointCovariance)) << methodName(m);
+        EXPECT_EQ(0.0, cv::norm(report.jointCovariance, NORM_INF)) << methodName(m);
+    }
+    scene = distinctPlanes(1.0, 20, false, 3);
+    scene.srcPoints[1] = Mat(scene.cleanSrc[1]).clone();
+    scene.dstPoints[1] = Mat(scene.cleanDst[1]).clone();
+    for (int m : kMethods)
+    {
+        params.method = m;
+        std::vector<Mat> H;
+        RefineHomographiesReport report;
+        refineHomographies(scene.srcPoints, scene.dstPoints, H, report, params);
+        for (int i = 0; i < 3; i++)
+            EXPECT_TRUE(cv::checkRange(report.covariances[i])) << methodName(m) << " " << i;
+        EXPECT_TRUE(cv::checkRange(report.jointCovariance)) << methodName(m);
+    }
+}
+
 // sigma 1, 40 points per plane, 400 draws: measured 8.16-8.48 per plane for every method
 // (8 x 72 / 70 = 8.23 is expected from the estimated noise level's 72 degrees of freedom).
 // Before the motion's uncertainty was included (rank 3, given the subspace) half the error

@@ -346,7 +346,9 @@ read as double, as findHomography does).
 @param params Method and options, see RefineHomographiesParams.
 @return The RMS symmetric transfer error (pixels) of the result over all input (inlier) points:
 \f[ \sqrt{\frac{\sum_i\sum_j d(x'_j, \mathcal{H}_i x_j)^2 + d(x_j, \mathcal{H}_i^{-1} x'_j)^2}
-{2 \sum_i p_i}} . \f]
+{2 \sum_i p_i}} , \f]
+infinite when a homography (or its inverse) sends a point to infinity, as the exact fit of a
+degenerate plane can (two of its points onto one).
 
 The SUBSPACE method (the default) follows Sect. 4.2 of @cite ChenSuter2009:
 1. joint normalization \f$T, T'\f$ of all planes' points (13);

@@ -21,6 +21,11 @@ std::vector<int> nearestNeighbours(const Eigen::Matrix2Xd& x, int k)
     std::vector<int> out((size_t)std::max(n, 0) * std::max(k, 0));
     if (k <= 0)
         return out;
+    // Coordinates so large that the extent or a squared distance overflows are scaled first:
+    // the neighbours do not change with a uniform scale.
+    const double largest = x.cwiseAbs().maxCoeff();
+    if (largest > 1e150)
+        return nearestNeighbours(x / largest, k);
     // Grid of about k points per cell over the bounding box.
     const Eigen::Vector2d lo = x.rowwise().minCoeff(), hi = x.rowwise().maxCoeff();
     const Eigen::Vector2d extent = (hi - lo).cwiseMax(1e-12);
