@@ -394,8 +394,8 @@ TEST(MultiHomography_FindMultiple, adelaidermf_regression)
     const double mean = sum / 17;
     std::printf("  AdelaideRMF, 17 scenes: mean misclassification %.2f %%, worst %.2f %%\n",
                 100 * mean, 100 * worst);
-    EXPECT_LT(mean, 0.08);
-    EXPECT_LT(worst, 0.30);
+    EXPECT_LT(mean, 0.045);  // 3.29 % and 13.2 % at the last change
+    EXPECT_LT(worst, 0.20);
 }
 
 } // namespace

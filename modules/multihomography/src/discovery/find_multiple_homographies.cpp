@@ -40,6 +40,13 @@ namespace multihomography { namespace detail {
 static const double kInitialThreshold = 6.0;
 static const double kThresholdPerSigma = 6.0;
 static const int kThresholdPasses = 4;
+// The final classification of the estimated threshold: with the planes and their motion fixed,
+// the matches are assigned at this multiple of the threshold of the fit. Real matches' errors
+// are heavier-tailed than Gaussian (AdelaideRMF's labelled matches: 90th percentile of their
+// distance 1-4 px, 98th 1.5-15 px) while a false match falls within c epsilon of one of K
+// planes with probability about K pi (c epsilon)^2 / area. Chosen by leave-one-scene-out on
+// AdelaideRMF (2.5 or 3 in every fold), neutral on the synthetic benchmark; discovery.md.
+static const double kClassificationPerThreshold = 2.5;
 
 static void validateDiscoveryParams(const MultipleHomographiesParams& p)
 {
@@ -302,6 +309,11 @@ int findMultipleHomographies(InputArray srcPoints, InputArray dstPoints,
             L = refineAndPrune(P, L, params.refineMethod, epipole, haveEpipole);
         if (!haveEpipole && !L.H.empty())
             haveEpipole = epipoleFromParallax(all, L.H[0], P.threshold, epipole);
+        if (params.threshold == 0 && !L.H.empty())
+        {
+            P.threshold *= kClassificationPerThreshold;
+            L.labels = assignMatches(P, L.H);
+        }
         if (haveEpipole)
             assignByEpipolarGeometry(P, epipole, L);
         L = ordered(L.H, L.labels);

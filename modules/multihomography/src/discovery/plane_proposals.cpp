@@ -124,24 +124,20 @@ bool fitHomography(const PlanePoints& all, const std::vector<int>& idx, Eigen::M
     return true;
 }
 
-// The projective basis of homographyFromFourPoints in one view (points the columns of x).
+// The projective basis of homographyFromFourPoints in one view (points the columns of x), in
+// the four points' normalized frame T.
 static bool projectiveBasis(const Eigen::Matrix2Xd& x, const int idx[4], Eigen::Matrix3d& B,
                             Eigen::Matrix3d& T)
 {
-    Eigen::Vector2d c = Eigen::Vector2d::Zero();
+    Eigen::Matrix2Xd four(2, 4);
     for (int m = 0; m < 4; m++)
-        c += x.col(idx[m]) / 4;
-    double spread = 0;
-    for (int m = 0; m < 4; m++)
-        spread += (x.col(idx[m]) - c).norm() / 4;
-    if (!(spread > 0) || !std::isfinite(spread))
+        four.col(m) = x.col(idx[m]);
+    if (!normalizingTransform({&four}, T))
         return false;
-    const double s = std::sqrt(2.0) / spread;
-    T << s, 0, -s * c[0], 0, s, -s * c[1], 0, 0, 1;
     Eigen::Matrix3d P;
     for (int m = 0; m < 3; m++)
-        P.col(m) << s * (x.col(idx[m]) - c), 1;
-    const Eigen::Vector3d x4(s * (x(0, idx[3]) - c[0]), s * (x(1, idx[3]) - c[1]), 1);
+        P.col(m) = T * four.col(m).homogeneous();
+    const Eigen::Vector3d x4 = T * four.col(3).homogeneous();
     const double det = P.determinant();
     if (!(std::abs(det) > 1e-12 * P.cwiseAbs().maxCoeff()))
         return false;
