@@ -7,12 +7,13 @@
 // outliers their own class; cv::labelMisclassification) and time per scene, per scene and as
 // mean and median. Several thresholds may be given: then a summary row per threshold, and the
 // leave-one-scene-out figure (each scene scored at the threshold that is best on the other 16),
-// so that choosing the threshold on the data is not mistaken for performance.
+// so that choosing the threshold on the data is not mistaken for performance. --oracle scores a
+// labelling that knows the planes: what the labels allow a labelling by transfer distance.
 //
 //   plane_discovery_study [--data=samples/data] [--scenes=neem,...] [--threshold=6[,3,...]]
 //                         [--refine=bundle|subspace|ml|dlt] [--proposals=1500]
 //                         [--min-inliers=15] [--spatial=0.5] [--seeds=1] [--csv=FILE]
-//                         [--confusion]
+//                         [--confusion] [--oracle=4,6,8,10]
 
 #include "sample_common.hpp"
 
@@ -37,7 +38,9 @@ const char* const kKeys =
     "{spatial      |          | weight of the neighbourhood term (default: the params') }"
     "{seeds        | 1        | runs per scene with seeds 0..seeds-1 (figures are their mean) }"
     "{csv          |          | write scene,threshold,seed,planes,found,error,ms rows here }"
-    "{confusion    |          | print each scene's table of true label x found label }";
+    "{confusion    |          | print each scene's table of true label x found label }"
+    "{oracle       |          | thresholds (px, comma-separated) of the oracle labelling: each "
+    "match to the nearest of the labelled planes' least-squares homographies within them }";
 
 struct Scene
 {
@@ -72,6 +75,50 @@ void printConfusion(const Scene& sc, const Mat& labels, int found)
     }
 }
 
+//! The oracle labelling at `threshold`: each match to the labelled plane whose least-squares
+//! homography (findHomography, method 0, on its labelled matches) gives it the least symmetric
+//! transfer distance sqrt((d(x', Hx)^2 + d(x, H^-1 x')^2) / 2), an outlier beyond `threshold`.
+Mat oracleLabels(const Scene& sc, double threshold)
+{
+    std::vector<cv::Matx33d> H, Hinv;
+    for (int k = 1; k <= sc.planes; k++)
+    {
+        std::vector<cv::Point2d> a, b;
+        for (int j = 0; j < sc.labels.rows; j++)
+            if (sc.labels.at<int>(j) == k)
+            {
+                a.emplace_back(sc.src.at<double>(j, 0), sc.src.at<double>(j, 1));
+                b.emplace_back(sc.dst.at<double>(j, 0), sc.dst.at<double>(j, 1));
+            }
+        const cv::Matx33d h = cv::findHomography(a, b, 0);
+        H.push_back(h);
+        Hinv.push_back(h.inv());
+    }
+    const auto transfer = [](const cv::Matx33d& h, const cv::Point2d& p) {
+        const cv::Vec3d q = h * cv::Vec3d(p.x, p.y, 1);
+        return cv::Point2d(q[0] / q[2], q[1] / q[2]);
+    };
+    Mat labels(sc.labels.rows, 1, CV_32S, cv::Scalar(-1));
+    for (int j = 0; j < sc.labels.rows; j++)
+    {
+        const cv::Point2d x(sc.src.at<double>(j, 0), sc.src.at<double>(j, 1));
+        const cv::Point2d xp(sc.dst.at<double>(j, 0), sc.dst.at<double>(j, 1));
+        double best = threshold;
+        for (int k = 0; k < sc.planes; k++)
+        {
+            const cv::Point2d e1 = transfer(H[k], x) - xp;
+            const cv::Point2d e2 = transfer(Hinv[k], xp) - x;
+            const double d = std::sqrt(0.5 * (e1.dot(e1) + e2.dot(e2)));
+            if (d < best)
+            {
+                best = d;
+                labels.at<int>(j) = k;
+            }
+        }
+    }
+    return labels;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -101,6 +148,7 @@ int main(int argc, char** argv)
     const int seeds = parser.get<int>("seeds");
     const std::string csvPath = parser.get<std::string>("csv");
     const bool confusion = parser.has("confusion");
+    const std::string oracleArg = parser.get<std::string>("oracle");
     if (!parser.check())
     {
         parser.printErrors();
@@ -239,6 +287,21 @@ int main(int argc, char** argv)
             }
             std::cout << "\nleave-one-scene-out threshold choice: mean " << std::setprecision(2)
                       << mean(loo) << " %, median " << median(loo) << " %\n";
+        }
+        if (!oracleArg.empty())
+        {
+            std::cout << "\n| oracle threshold px | mean % | median % | max % |\n"
+                         "|---:|---:|---:|---:|\n";
+            for (const std::string& t : splitList(oracleArg))
+            {
+                std::vector<double> e;
+                for (const Scene& sc : scenes)
+                    e.push_back(100 * cv::labelMisclassification(oracleLabels(sc, std::stod(t)),
+                                                                 sc.labels));
+                std::cout << "| " << std::setprecision(2) << std::stod(t) << " | " << mean(e)
+                          << " | " << median(e) << " | " << *std::max_element(e.begin(), e.end())
+                          << " |\n";
+            }
         }
     }
     catch (const std::exception& e)
