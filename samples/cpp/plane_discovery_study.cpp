@@ -80,41 +80,25 @@ void printConfusion(const Scene& sc, const Mat& labels, int found)
 //! transfer distance sqrt((d(x', Hx)^2 + d(x, H^-1 x')^2) / 2), an outlier beyond `threshold`.
 Mat oracleLabels(const Scene& sc, double threshold)
 {
-    std::vector<cv::Matx33d> H, Hinv;
+    Mat labels(sc.labels.rows, 1, CV_32S, cv::Scalar(-1));
+    std::vector<double> best(sc.labels.rows, threshold * threshold);
     for (int k = 1; k <= sc.planes; k++)
     {
-        std::vector<cv::Point2d> a, b;
+        Mat a, b;
         for (int j = 0; j < sc.labels.rows; j++)
             if (sc.labels.at<int>(j) == k)
             {
-                a.emplace_back(sc.src.at<double>(j, 0), sc.src.at<double>(j, 1));
-                b.emplace_back(sc.dst.at<double>(j, 0), sc.dst.at<double>(j, 1));
+                a.push_back(sc.src.row(j));
+                b.push_back(sc.dst.row(j));
             }
-        const cv::Matx33d h = cv::findHomography(a, b, 0);
-        H.push_back(h);
-        Hinv.push_back(h.inv());
-    }
-    const auto transfer = [](const cv::Matx33d& h, const cv::Point2d& p) {
-        const cv::Vec3d q = h * cv::Vec3d(p.x, p.y, 1);
-        return cv::Point2d(q[0] / q[2], q[1] / q[2]);
-    };
-    Mat labels(sc.labels.rows, 1, CV_32S, cv::Scalar(-1));
-    for (int j = 0; j < sc.labels.rows; j++)
-    {
-        const cv::Point2d x(sc.src.at<double>(j, 0), sc.src.at<double>(j, 1));
-        const cv::Point2d xp(sc.dst.at<double>(j, 0), sc.dst.at<double>(j, 1));
-        double best = threshold;
-        for (int k = 0; k < sc.planes; k++)
-        {
-            const cv::Point2d e1 = transfer(H[k], x) - xp;
-            const cv::Point2d e2 = transfer(Hinv[k], xp) - x;
-            const double d = std::sqrt(0.5 * (e1.dot(e1) + e2.dot(e2)));
-            if (d < best)
+        const std::vector<double> e =
+            squaredTransferErrors(cv::findHomography(a, b, 0), sc.src, sc.dst);
+        for (int j = 0; j < sc.labels.rows; j++)
+            if (e[j] < best[j])
             {
-                best = d;
-                labels.at<int>(j) = k;
+                best[j] = e[j];
+                labels.at<int>(j) = k - 1;
             }
-        }
     }
     return labels;
 }

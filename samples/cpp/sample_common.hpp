@@ -68,18 +68,27 @@ struct ErrorSum
     double rms() const { return n > 0 ? std::sqrt(sq / n) : 0.0; }
 };
 
-inline ErrorSum transferError(const Mat& H, const Mat& x, const Mat& xp)
+//! Each point's squared symmetric transfer error (d(x', Hx)^2 + d(x, H^-1 x')^2) / 2.
+inline std::vector<double> squaredTransferErrors(const Mat& H, const Mat& x, const Mat& xp)
 {
     Mat fwd, bwd;
     cv::perspectiveTransform(x.reshape(2), fwd, H);
     cv::perspectiveTransform(xp.reshape(2), bwd, H.inv());
-    ErrorSum e;
+    std::vector<double> e(x.rows);
     for (int j = 0; j < x.rows; j++)
     {
         const cv::Point2d d1 = fwd.at<cv::Point2d>(j) - xp.at<cv::Point2d>(j);
         const cv::Point2d d2 = bwd.at<cv::Point2d>(j) - x.at<cv::Point2d>(j);
-        e.sq += (d1.dot(d1) + d2.dot(d2)) / 2;
+        e[j] = (d1.dot(d1) + d2.dot(d2)) / 2;
     }
+    return e;
+}
+
+inline ErrorSum transferError(const Mat& H, const Mat& x, const Mat& xp)
+{
+    ErrorSum e;
+    for (double sq : squaredTransferErrors(H, x, xp))
+        e.sq += sq;
     e.n = x.rows;
     return e;
 }

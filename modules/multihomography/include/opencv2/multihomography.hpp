@@ -456,8 +456,10 @@ struct CV_EXPORTS_W_SIMPLE MultipleHomographiesParams
     //! their distances truncated at the threshold (isotropic Gaussian noise, so that the squared
     //! distance is exponential with mean \f$4\sigma^2\f$), all planes pooled. The
     //! planes are fitted again at the new threshold until it moves by less than 10 % (at most 4
-    //! fits, each threshold at most 3 times the previous). A fixed value suits planes whose
-    //! relief or lens distortion is larger than the noise and of known size.
+    //! fits, each threshold at most 3 times the previous). The matches are then classified at
+    //! 2.5 times that threshold (see findMultipleHomographies). A fixed value is used for both
+    //! and suits planes whose relief or lens distortion is larger than the noise and of known
+    //! size.
     CV_PROP_RW double threshold;
     //! Most planes reported. 8 by default.
     CV_PROP_RW int maxPlanes;
@@ -521,7 +523,11 @@ shared motion (of the refinement, or for one plane from its parallax, \f$F = [e'
 \mathcal{H}\f$) recovers outliers that lie within 3 \f$\epsilon\f$ of a plane's homography and
 within \f$\epsilon / 2\f$ of its epipolar line, with most of their neighbours on that plane:
 relief and lens distortion move a plane's matches along the epipolar lines, false matches
-rarely stay on them.
+rarely stay on them. With the estimated threshold, the matches are classified (assigned once
+more, and then the epipolar step) at 2.5 times the threshold of the fit: real matches' errors
+have heavier tails than Gaussian noise, and once the planes are fixed a wider threshold only
+adds the false matches that fall near a plane by chance (doc/discovery.md, step 5). A
+threshold given in params.threshold is used for the fit and the classification alike.
 
 The proposals come from spatial neighbours: each plane must occupy its own region of the first
 image, as real surfaces do. Planes whose matches are interleaved over the same region (e.g.
