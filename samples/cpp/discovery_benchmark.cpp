@@ -46,7 +46,7 @@ const char* const kKeys =
     "{threshold    |          | MultipleHomographiesParams::threshold (default: the params') }"
     "{proposals    |          | MultipleHomographiesParams::proposals (default: the params') }"
     "{refine       |          | final estimator: bundle (the params' default), subspace, ml or dlt }"
-    "{scene        | -1       | run only this scene (seed) of every cell }"
+    "{scene        | -1       | run only this scene (seed) of every cell, whatever --scenes }"
     "{confusion    | false    | print where every true plane's matches went, scene by scene }"
     "{csv          |          | write sweep,value,seed,planes,layout,matches,error,oracle,found,"
     "ms rows here }";
@@ -353,6 +353,8 @@ int main(int argc, char** argv)
     {
         if (scenes < 1)
             throw std::runtime_error("--scenes must be at least 1");
+        if (only < -1)
+            throw std::runtime_error("--scene: expected a seed >= 0 (or -1: all scenes)");
         SceneSpec base;
         const size_t dash = planesArg.find('-');
         base.minPlanes = std::stoi(planesArg.substr(0, dash));
@@ -384,10 +386,8 @@ int main(int argc, char** argv)
             {
                 std::vector<double> err, oracle, ms, errAdj, errApart;
                 double found = 0, planes = 0;
-                for (int s = 0; s < scenes; s++)
+                for (int s = only >= 0 ? only : 0; s < (only >= 0 ? only + 1 : scenes); s++)
                 {
-                    if (only >= 0 && s != only)
-                        continue;
                     const bool adjacent = s % 2 == 0;
                     const Scene sc = generateScene(cell.spec, adjacent, (uint64_t)s);
                     params.seed = s;
