@@ -368,6 +368,45 @@ TEST(MultiHomography_FindMultiple, misclassification_metric)
 
 // Regression check on the 17 AdelaideRMF scenes (default parameters, seed 0): the figures of
 // doc/discovery.md, with a margin. The labels are hand-made and some planes have relief.
+// One large plane tilted by 70 degrees, 1 px of noise in both views, 150 false matches: one
+// plane, not two (measured: 1 of 10 scenes split; 6 of 10 when the merge decided by the
+// transfer distance). The two halves of such a plane cost less than the whole under the transfer
+// distance (a homography fitted on a smaller region trades the noise magnification of its two
+// transfers), so the merge decides by the Sampson distance (plane_labelling.cpp, pairMerges).
+TEST(MultiHomography_FindMultiple, tilted_plane_is_not_split)
+{
+    const Matx33d K(800, 0, 400, 0, 800, 300, 0, 0, 1);
+    int split = 0;
+    double sum = 0;
+    for (uint64_t seed = 0; seed < 10; seed++)
+    {
+        std::mt19937_64 rng(seed);
+        const double a = 70 * CV_PI / 180, b = 2 * CV_PI * (double)seed / 10;
+        const PlaneSpec plane{Vec3d(std::sin(a) * std::cos(b), std::sin(a) * std::sin(b),
+                                    -std::cos(a)),
+                              Vec3d(0, 0, 10)};
+        const SyntheticScene sc =
+            buildScene(K, randomRotation(0.1, rng), Vec3d(3, 0.5, 0), {plane}, 300, 3.0, 1.0, rng);
+        Mat src = sc.srcPoints[0].clone(), dst = sc.dstPoints[0].clone();
+        std::vector<int> truth(300, 0);
+        std::uniform_real_distribution<double> ux(0, 800), uy(0, 600);
+        for (int j = 0; j < 150; j++)
+        {
+            src.push_back(Mat(Matx12d(ux(rng), uy(rng))));
+            dst.push_back(Mat(Matx12d(ux(rng), uy(rng))));
+            truth.push_back(-1);
+        }
+        std::vector<Mat> H;
+        Mat labels;
+        split += findMultipleHomographies(src, dst, H, labels) != 1;
+        sum += labelMisclassification(labels, Mat(truth));
+    }
+    std::printf("  10 scenes: %d not found as one plane, mean misclassification %.2f %%\n",
+                split, 10 * sum);
+    EXPECT_LE(split, 2);
+    EXPECT_LT(sum / 10, 0.06);
+}
+
 TEST(MultiHomography_FindMultiple, adelaidermf_regression)
 {
     const char* const scenes[] = {"barrsmith", "bonhall", "bonython", "elderhalla", "elderhallb",

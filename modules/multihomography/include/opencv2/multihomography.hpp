@@ -508,7 +508,9 @@ neighbourhood term (params.spatialWeight) between plane labels. Planes are propo
 (among those that would take params.minInliers matches), then assignment, least-squares
 re-estimation (normalized DLT and one Sampson reweighting step), removal of a plane whose
 removal lowers \f$E\f$, the merge of two planes into one refitted plane when that lowers
-\f$E\f$ and further greedy additions alternate until the labels stop changing. Two moves
+\f$E\f$ (for this decision with the Sampson distance in place of \f$d\f$: the halves of a strongly
+tilted plane fit better than the whole under the transfer distance) and further greedy
+additions alternate until the labels stop changing. Two moves
 follow, each kept when \f$E\f$ ends lower: a plane grown from a proposal on the matches no
 plane explains, and the merge of least increase of \f$E\f$ followed by the alternation. With two or
 more planes the homographies are then refined jointly by refineHomographies

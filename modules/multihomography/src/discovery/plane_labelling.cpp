@@ -8,6 +8,7 @@
 #include "precomp.hpp"
 #include "discovery/plane_labelling.hpp"
 #include "discovery/plane_proposals.hpp"
+#include "subspace/cost_sampson.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -22,17 +23,35 @@ double matchCost(const Eigen::Matrix3d& H, const Eigen::Matrix3d& Hinv, const Ei
     return c < 1 ? c : 1.0;  // NaN (a point mapped to infinity) is an outlier too
 }
 
-// costs[k][j] of every match under every plane.
+// matchCost with the Sampson distance r_S in place of the transfer distance: 2 r_S^2 /
+// threshold^2, truncated at 1. Under isotropic noise sigma in both views, 2 r_S^2 has mean
+// 4 sigma^2 like d^2, for any homography; d^2 grows with the homography's magnification (its
+// two transfers carry the noise of one view into the other).
+static double sampsonMatchCost(const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>& H,
+                               const Eigen::Vector2d& x, const Eigen::Vector2d& xp,
+                               double threshold)
+{
+    double r[2];
+    if (!SampsonCost(x, xp, 1, 1, 1)(H.data(), r))
+        return 1.0;
+    const double c = 2 * (r[0] * r[0] + r[1] * r[1]) / (threshold * threshold);
+    return c < 1 ? c : 1.0;
+}
+
+// costs[k][j] of every match under every plane (by matchCost, or sampsonMatchCost).
 static std::vector<std::vector<double> > planeCosts(const PlanePoints& all,
                                                     const std::vector<Eigen::Matrix3d>& H,
-                                                    double threshold)
+                                                    double threshold, bool sampson = false)
 {
     std::vector<std::vector<double> > costs(H.size(), std::vector<double>(all.size()));
     for (size_t k = 0; k < H.size(); k++)
     {
         const Eigen::Matrix3d Hinv = H[k].inverse();
+        const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> Hr = H[k];
         for (int j = 0; j < all.size(); j++)
-            costs[k][j] = matchCost(H[k], Hinv, all.src.col(j), all.dst.col(j), threshold);
+            costs[k][j] = sampson ? sampsonMatchCost(Hr, all.src.col(j), all.dst.col(j), threshold)
+                                  : matchCost(H[k], Hinv, all.src.col(j), all.dst.col(j),
+                                              threshold);
     }
     return costs;
 }
@@ -242,7 +261,11 @@ static std::vector<Eigen::Matrix3d> merged(std::vector<Eigen::Matrix3d> H, const
     return H;
 }
 
-// Every pair of planes merged, by increasing dE (labels without the neighbourhood term).
+// Every pair of planes merged, by increasing dE (labels without the neighbourhood term). dE is
+// that of E with the Sampson distance (sampsonMatchCost): with the transfer distance, the two
+// halves of one strongly tilted plane cost less than the whole by more than lambda (benchmark
+// scene 37: 28.9 against 37.0 for 295 matches of one homography), since a homography fitted on
+// a smaller region can trade the noise magnification of its two transfers.
 static std::vector<Merge> pairMerges(const LabellingProblem& P,
                                      const std::vector<Eigen::Matrix3d>& H,
                                      const std::vector<std::vector<double> >& costs)
@@ -251,7 +274,8 @@ static std::vector<Merge> pairMerges(const LabellingProblem& P,
     const int n = all.size();
     const double lambda = 0.5 * P.minInliers;
     const std::vector<int> l = labelsFromCosts(costs, n);
-    const double before = energy(costs, lambda);
+    const std::vector<std::vector<double> > sampson = planeCosts(all, H, P.threshold, true);
+    const double before = energy(sampson, lambda);
     std::vector<Merge> out;
     for (int a = 0; a < (int)H.size(); a++)
         for (int b = a + 1; b < (int)H.size(); b++)
@@ -266,8 +290,8 @@ static std::vector<Merge> pairMerges(const LabellingProblem& P,
             std::vector<std::vector<double> > after;
             for (int k = 0; k < (int)H.size(); k++)
                 if (k != a && k != b)
-                    after.push_back(costs[k]);
-            after.push_back(planeCosts(all, {m.H}, P.threshold)[0]);
+                    after.push_back(sampson[k]);
+            after.push_back(planeCosts(all, {m.H}, P.threshold, true)[0]);
             m.dE = energy(after, lambda) - before;
             out.push_back(m);
         }

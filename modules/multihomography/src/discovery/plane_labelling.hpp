@@ -50,7 +50,8 @@ PlaneLabelling ordered(const std::vector<Eigen::Matrix3d>& H, const std::vector<
 \f[ E = \sum_j \mathrm{cost}(j, H_{l_j}) + \lambda K , \quad \lambda = minInliers / 2, \f]
 (an outlier costing 1) over at most maxPlanes planes. The alternation: greedy addition of the
 proposal that lowers E most and would take at least minInliers matches, removal of the plane
-whose removal lowers E, merge of the pair whose union (fitted as one plane) lowers E,
+whose removal lowers E, merge of the pair whose union (fitted as one plane) lowers E (E with
+the Sampson distance in place of the transfer distance, for the merge only),
 assignment, re-estimation of every plane on its matches (fitHomography), removal of planes with
 fewer than minInliers matches, until the labels stop changing (at most 50 rounds). Then two
 moves the alternation cannot make, each followed by the alternation and kept when E decreases:
