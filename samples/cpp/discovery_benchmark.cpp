@@ -45,7 +45,8 @@ const char* const kKeys =
     "{planes       | 2-8      | planes per scene: a count or a range lo-hi (uniform) }"
     "{threshold    |          | MultipleHomographiesParams::threshold (default: the params') }"
     "{proposals    |          | MultipleHomographiesParams::proposals (default: the params') }"
-    "{refine       |          | final estimator: bundle (the params' default), subspace, ml or dlt }"
+    "{refine       |          | final estimator: bundle (the params' default), subspace, ml "
+    "or dlt }"
     "{scene        | -1       | run only this scene (seed) of every cell, whatever --scenes }"
     "{confusion    | false    | print where every true plane's matches went, scene by scene }"
     "{csv          |          | write sweep,value,seed,planes,layout,matches,error,oracle,found,"
@@ -300,7 +301,8 @@ std::vector<Cell> cellsOf(const std::string& sweep, const SceneSpec& base)
 // (o = outliers), then the false matches that went onto planes.
 void printConfusion(int seed, const Scene& sc, const Mat& labels, int found, double error)
 {
-    std::cout << "  scene " << seed << ": " << found << " found, error " << cv::format("%.1f", error) << " %:";
+    std::cout << "  scene " << seed << ": " << found << " found, error "
+              << cv::format("%.1f", error) << " %:";
     for (int k = -1; k < sc.planes; k++)
     {
         std::vector<int> to(found + 1, 0);

@@ -366,8 +366,6 @@ TEST(MultiHomography_FindMultiple, misclassification_metric)
     EXPECT_THROW(labelMisclassification(f, truth), cv::Exception);
 }
 
-// Regression check on the 17 AdelaideRMF scenes (default parameters, seed 0): the figures of
-// doc/discovery.md, with a margin. The labels are hand-made and some planes have relief.
 // One large plane tilted by 70 degrees, 1 px of noise in both views, 150 false matches: one
 // plane, not two (measured: 1 of 10 scenes split; 6 of 10 when the merge decided by the
 // transfer distance). The two halves of such a plane cost less than the whole under the transfer
@@ -407,6 +405,8 @@ TEST(MultiHomography_FindMultiple, tilted_plane_is_not_split)
     EXPECT_LT(sum / 10, 0.06);
 }
 
+// Regression check on the 17 AdelaideRMF scenes (default parameters, seed 0): the figures of
+// doc/discovery.md, with a margin. The labels are hand-made and some planes have relief.
 TEST(MultiHomography_FindMultiple, adelaidermf_regression)
 {
     const char* const scenes[] = {"barrsmith", "bonhall", "bonython", "elderhalla", "elderhallb",
