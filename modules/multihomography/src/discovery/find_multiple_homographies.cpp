@@ -298,6 +298,7 @@ int findMultipleHomographies(InputArray srcPoints, InputArray dstPoints,
         P.k = std::min(params.neighbors, n - 1);
         P.neighbours = nearestNeighbours(all.src, P.k);
         P.smoothness = params.spatialWeight;
+        P.seed = (uint64_t)params.seed;
         std::vector<Eigen::Matrix3d> proposals =
             proposeHomographies(all, P.neighbours, P.k, params.proposals, (uint64_t)params.seed);
         L = fitPlanes(P, proposals, params.maxPlanes);
@@ -312,7 +313,7 @@ int findMultipleHomographies(InputArray srcPoints, InputArray dstPoints,
         if (params.threshold == 0 && !L.H.empty())
         {
             P.threshold *= kClassificationPerThreshold;
-            L.labels = assignMatches(P, L.H);
+            L = classifyMatches(P, L.H);
         }
         if (haveEpipole)
             assignByEpipolarGeometry(P, epipole, L);

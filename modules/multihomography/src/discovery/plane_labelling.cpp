@@ -19,8 +19,13 @@ namespace cv { namespace multihomography { namespace detail {
 double matchCost(const Eigen::Matrix3d& H, const Eigen::Matrix3d& Hinv, const Eigen::Vector2d& x,
                  const Eigen::Vector2d& xp, double threshold)
 {
-    const double c = 0.5 * symmetricTransfer2(H, Hinv, x, xp) / (threshold * threshold);
-    return c < 1 ? c : 1.0;  // NaN (a point mapped to infinity) is an outlier too
+    // The forward transfer alone decides most outliers: the backward one only adds to it.
+    const double t2 = 2 * threshold * threshold;
+    const double forward = ((H * x.homogeneous()).hnormalized() - xp).squaredNorm();
+    if (!(forward < t2))
+        return 1.0;  // NaN (a point mapped to infinity) is an outlier too
+    const double c = (forward + ((Hinv * xp.homogeneous()).hnormalized() - x).squaredNorm()) / t2;
+    return c < 1 ? c : 1.0;
 }
 
 // matchCost with the Sampson distance r_S in place of the transfer distance: 2 r_S^2 /
@@ -299,6 +304,41 @@ static std::vector<Merge> pairMerges(const LabellingProblem& P,
     return out;
 }
 
+// The plane whose removal lowers E most (its matches falling back to their next best plane or
+// becoming outliers), or -1 when every removal raises E.
+static int redundantPlane(const std::vector<std::vector<double> >& costs, double lambda)
+{
+    if (costs.empty())
+        return -1;
+    const int n = (int)costs[0].size();
+    const std::vector<int> l = labelsFromCosts(costs, n);
+    std::vector<double> delta(costs.size(), -lambda);
+    for (int j = 0; j < n; j++)
+    {
+        if (l[j] < 0)
+            continue;
+        double second = 1;
+        for (size_t k = 0; k < costs.size(); k++)
+            if ((int)k != l[j])
+                second = std::min(second, costs[k][j]);
+        delta[l[j]] += second - costs[l[j]][j];
+    }
+    const int worst = (int)(std::min_element(delta.begin(), delta.end()) - delta.begin());
+    return delta[worst] < 0 ? worst : -1;
+}
+
+PlaneLabelling classifyMatches(const LabellingProblem& P, std::vector<Eigen::Matrix3d> H)
+{
+    const double lambda = 0.5 * P.minInliers;
+    for (int worst; H.size() > 1 &&
+                    (worst = redundantPlane(planeCosts(P.all, H, P.threshold), lambda)) >= 0;)
+        H.erase(H.begin() + worst);
+    PlaneLabelling L;
+    L.labels = assignMatches(P, H);
+    L.H = H;
+    return L;
+}
+
 // The alternation of fitPlanes from the planes H: greedy additions, removal, merge,
 // assignment and re-estimation until the labels stop changing (at most 50 rounds).
 static void minimizeEnergy(const LabellingProblem& P,
@@ -351,24 +391,11 @@ static void minimizeEnergy(const LabellingProblem& P,
         }
         if (changed)
             costs = planeCosts(all, H, threshold);
-        // Removal of the plane whose removal lowers the energy most, if any: its matches fall
-        // back to their next best plane or become outliers.
+        // Removal of the plane whose removal lowers the energy most, if any.
         if (H.size() > 1)
         {
-            const std::vector<int> l = labelsFromCosts(costs, n);
-            std::vector<double> delta(H.size(), -lambda);
-            for (int j = 0; j < n; j++)
-            {
-                if (l[j] < 0)
-                    continue;
-                double second = 1;
-                for (size_t k = 0; k < H.size(); k++)
-                    if ((int)k != l[j])
-                        second = std::min(second, costs[k][j]);
-                delta[l[j]] += second - costs[l[j]][j];
-            }
-            const int worst = (int)(std::min_element(delta.begin(), delta.end()) - delta.begin());
-            if (delta[worst] < 0)
+            const int worst = redundantPlane(costs, lambda);
+            if (worst >= 0)
             {
                 H.erase(H.begin() + worst);
                 costs.erase(costs.begin() + worst);
@@ -415,6 +442,35 @@ static std::vector<int> unexplainedMatches(const std::vector<std::vector<double>
     return out;
 }
 
+// The rescue's own proposals: samples per unexplained match, and their neighbourhoods in
+// multiples of the proposals' (LabellingProblem::k).
+static const int kRescueSamplesPerMatch = 10;
+static const int kRescueNeighbours = 2;
+
+// Proposals of 4 neighbouring matches among the matches `among` alone, kRescueSamplesPerMatch
+// per match, each match with its kRescueNeighbours * k nearest: with the planes found set
+// aside, a missed plane's matches make up more of their neighbourhoods (benchmark scene 6 at
+// 50 % false matches: a plane of 35 matches amid 145 false ones in its half of the image, about
+// one clean sample among the 1500 proposals). The wider neighbourhood holds more of the plane's
+// matches when they are a fifth of it (3 of 10 give a clean triple with probability 1/120, 6
+// of 20 1/57) and its samples extrapolate further.
+static std::vector<Eigen::Matrix3d> proposalsAmong(const LabellingProblem& P,
+                                                   const std::vector<int>& among, int round)
+{
+    PlanePoints rest;
+    rest.src.resize(2, among.size());
+    rest.dst.resize(2, among.size());
+    for (size_t i = 0; i < among.size(); i++)
+    {
+        rest.src.col(i) = P.all.src.col(among[i]);
+        rest.dst.col(i) = P.all.dst.col(among[i]);
+    }
+    const int k = std::min(kRescueNeighbours * P.k, (int)among.size() - 1);
+    return proposeHomographies(rest, nearestNeighbours(rest.src, k), k,
+                               kRescueSamplesPerMatch * (int)among.size(),
+                               P.seed * 1000003u + (uint64_t)round + 1);
+}
+
 PlaneLabelling fitPlanes(const LabellingProblem& P, const std::vector<Eigen::Matrix3d>& proposals,
                          int maxPlanes)
 {
@@ -432,8 +488,9 @@ PlaneLabelling fitPlanes(const LabellingProblem& P, const std::vector<Eigen::Mat
 
     // Rescue of planes that no local proposal reaches (4 close matches extrapolate poorly, and
     // among many false matches few such samples are clean): every proposal grown on the
-    // matches no plane explains; the one of largest gain is added when it takes minInliers of
-    // them, and the alternation runs again; kept while E decreases.
+    // matches no plane explains, or when none would take minInliers of them, proposals sampled
+    // among those matches alone (proposalsAmong); the one of largest gain is added when it takes
+    // minInliers of them, and the alternation runs again; kept while E decreases.
     for (int rescue = 0; rescue < maxPlanes && (int)H.size() < maxPlanes; rescue++)
     {
         const std::vector<std::vector<double> > costs = planeCosts(all, H, P.threshold);
@@ -444,15 +501,9 @@ PlaneLabelling fitPlanes(const LabellingProblem& P, const std::vector<Eigen::Mat
             isUnexplained[j] = 1;
         double bestGain = lambda;
         Eigen::Matrix3d best;
-        for (size_t h = 0; h < proposals.size(); h++)
-        {
-            Support s;
-            for (const std::pair<int, float>& m : support[h])
-                if (isUnexplained[m.first])
-                    s.push_back(m);
+        const auto consider = [&](Eigen::Matrix3d Hh, Support s) {
             if ((int)s.size() < kGrowFrom)
-                continue;
-            Eigen::Matrix3d Hh = proposals[h];
+                return;
             grow(all, P.threshold, unexplained, Hh, s);
             double gain = 0;
             for (const std::pair<int, float>& m : s)
@@ -462,7 +513,18 @@ PlaneLabelling fitPlanes(const LabellingProblem& P, const std::vector<Eigen::Mat
                 bestGain = gain;
                 best = Hh;
             }
+        };
+        for (size_t h = 0; h < proposals.size(); h++)
+        {
+            Support s;
+            for (const std::pair<int, float>& m : support[h])
+                if (isUnexplained[m.first])
+                    s.push_back(m);
+            consider(proposals[h], s);
         }
+        if (bestGain <= lambda && (int)unexplained.size() > P.k)
+            for (const Eigen::Matrix3d& Hr : proposalsAmong(P, unexplained, rescue))
+                consider(Hr, supportOf(all, Hr, P.threshold, &unexplained));
         if (bestGain <= lambda)
             break;
         std::vector<Eigen::Matrix3d> next = H;

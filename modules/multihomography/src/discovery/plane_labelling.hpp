@@ -28,6 +28,7 @@ struct LabellingProblem
     int k;                      //!< neighbours per match
     std::vector<int> neighbours; //!< k nearest neighbours of every match in the first view
     double smoothness;          //!< weight w of the neighbourhood term
+    uint64_t seed = 0;          //!< of the rescue's proposals
 };
 
 /** Cost of match j under H in the energy of findMultipleHomographies:
@@ -45,6 +46,12 @@ std::vector<int> assignMatches(const LabellingProblem& P, const std::vector<Eige
 
 //! Planes by decreasing number of matches, labels renumbered accordingly.
 PlaneLabelling ordered(const std::vector<Eigen::Matrix3d>& H, const std::vector<int>& labels);
+
+/** The final classification: the planes H less those whose removal lowers E (fitPlanes' energy
+at P.threshold), removed one at a time, and the matches assigned to the rest (assignMatches).
+At a threshold wider than the fit's, a plane whose matches another plane explains as well is
+removed. */
+PlaneLabelling classifyMatches(const LabellingProblem& P, std::vector<Eigen::Matrix3d> H);
 
 /** Minimizes the energy
 \f[ E = \sum_j \mathrm{cost}(j, H_{l_j}) + \lambda K , \quad \lambda = minInliers / 2, \f]
