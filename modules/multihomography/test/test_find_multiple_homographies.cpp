@@ -175,9 +175,9 @@ TEST(MultiHomography_FindMultiple, noisy_planes_with_outliers)
 
 // The default threshold (0) is estimated from the matches. At 3 px of noise the error is well
 // below that of the old fixed threshold of 6 px, which loses most matches there; at 0.25 px
-// it is bounded, not better (measured: 24.1 % against 36.2 % at 3 px, 7.6 % against 3.9 % at
+// it is bounded, not better (measured: 24.6 % against 36.2 % at 3 px, 7.6 % against 3.9 % at
 // 0.25 px; 17.5 % against 39.6 % before the final classification removed planes that another
-// explains at its threshold, 45 px at 3 px of noise, and before the rescue's own proposals).
+// explains at its threshold, 54 px at 3 px of noise, and before the rescue's own proposals).
 // 180 inliers, 90 false matches; 6 scenes per noise level.
 TEST(MultiHomography_FindMultiple, threshold_follows_the_noise)
 {
@@ -410,7 +410,7 @@ TEST(MultiHomography_FindMultiple, tilted_plane_is_not_split)
 // 255 in the patch beside it, 290 false matches over the 800 x 600 image (half of all matches).
 // About one in five matches of the sparse plane's patch is its own, so few of the 1500 local
 // proposals are clean there; the rescue samples among the matches no plane explains
-// (plane_labelling.cpp, proposalsAmong). Measured: found in 10 of 10, 0.22 %; before those
+// (plane_labelling.cpp, proposalsAmong). Measured: found in 10 of 10, 0.26 %; before those
 // proposals, 2 of 10, 6.1 %.
 TEST(MultiHomography_FindMultiple, sparse_plane_amid_false_matches_is_found)
 {
@@ -481,8 +481,8 @@ TEST(MultiHomography_FindMultiple, adelaidermf_regression)
     const double mean = sum / 17;
     std::printf("  AdelaideRMF, 17 scenes: mean misclassification %.2f %%, worst %.2f %%\n",
                 100 * mean, 100 * worst);
-    EXPECT_LT(mean, 0.045);  // 3.13 % and 13.2 % at the last change
-    EXPECT_LT(worst, 0.20);
+    EXPECT_LT(mean, 0.035);  // 2.40 % and 7.7 % at the last change
+    EXPECT_LT(worst, 0.12);
 }
 
 } // namespace

@@ -41,12 +41,14 @@ static const double kInitialThreshold = 6.0;
 static const double kThresholdPerSigma = 6.0;
 static const int kThresholdPasses = 4;
 // The final classification of the estimated threshold: with the planes and their motion fixed,
-// the matches are assigned at this multiple of the threshold of the fit. Real matches' errors
+// the planes that another explains as well at this multiple of the threshold of the fit are
+// removed, and the matches assigned at it (classifyMatches). Real matches' errors
 // are heavier-tailed than Gaussian (AdelaideRMF's labelled matches: 90th percentile of their
 // distance 1-4 px, 98th 1.5-15 px) while a false match falls within c epsilon of one of K
 // planes with probability about K pi (c epsilon)^2 / area. Chosen by leave-one-scene-out on
-// AdelaideRMF (2.5 or 3 in every fold), neutral on the synthetic benchmark; discovery.md.
-static const double kClassificationPerThreshold = 2.5;
+// AdelaideRMF (3 in 16 folds of 17, 2.5 in one); on the synthetic benchmark 2.5 and 3 are within
+// 1.3 times the oracle up to 50 % false matches; discovery.md.
+static const double kClassificationPerThreshold = 3.0;
 
 static void validateDiscoveryParams(const MultipleHomographiesParams& p)
 {
