@@ -117,6 +117,18 @@ int matchedPlane(const Mat& labels, const Mat& truth, int k, int found)
     return best - 1;
 }
 
+//! `count` false matches uniform over an 800 x 600 image in both views, labelled -1.
+void addFalseMatches(int count, std::mt19937_64& rng, Mat& src, Mat& dst, std::vector<int>& truth)
+{
+    std::uniform_real_distribution<double> ux(0, 800), uy(0, 600);
+    for (int j = 0; j < count; j++)
+    {
+        src.push_back(Mat(Matx12d(ux(rng), uy(rng))));
+        dst.push_back(Mat(Matx12d(ux(rng), uy(rng))));
+        truth.push_back(-1);
+    }
+}
+
 TEST(MultiHomography_FindMultiple, noise_free_planes_are_recovered_exactly)
 {
     const LabelledMatches m = threePlaneMatches(0.0, 0, 71);
@@ -369,9 +381,10 @@ TEST(MultiHomography_FindMultiple, misclassification_metric)
 
 // One large plane tilted by 70 degrees, 1 px of noise in both views, 150 false matches: one
 // plane, not two (measured: none of 10 scenes split, 1 before the final classification's
-// removal; 6 of 10 when the merge decided by the transfer distance). The two halves of such a plane cost less than the whole under the transfer
-// distance (a homography fitted on a smaller region trades the noise magnification of its two
-// transfers), so the merge decides by the Sampson distance (plane_labelling.cpp, pairMerges).
+// removal; 6 of 10 when the merge decided by the transfer distance). The two halves of such a
+// plane cost less than the whole under the transfer distance (a homography fitted on a smaller
+// region trades the noise magnification of its two transfers), so the merge decides by the
+// Sampson distance (plane_labelling.cpp, pairMerges).
 TEST(MultiHomography_FindMultiple, tilted_plane_is_not_split)
 {
     const Matx33d K(800, 0, 400, 0, 800, 300, 0, 0, 1);
@@ -388,13 +401,7 @@ TEST(MultiHomography_FindMultiple, tilted_plane_is_not_split)
             buildScene(K, randomRotation(0.1, rng), Vec3d(3, 0.5, 0), {plane}, 300, 3.0, 1.0, rng);
         Mat src = sc.srcPoints[0].clone(), dst = sc.dstPoints[0].clone();
         std::vector<int> truth(300, 0);
-        std::uniform_real_distribution<double> ux(0, 800), uy(0, 600);
-        for (int j = 0; j < 150; j++)
-        {
-            src.push_back(Mat(Matx12d(ux(rng), uy(rng))));
-            dst.push_back(Mat(Matx12d(ux(rng), uy(rng))));
-            truth.push_back(-1);
-        }
+        addFalseMatches(150, rng, src, dst, truth);
         std::vector<Mat> H;
         Mat labels;
         split += findMultipleHomographies(src, dst, H, labels) != 1;
@@ -431,13 +438,7 @@ TEST(MultiHomography_FindMultiple, sparse_plane_amid_false_matches_is_found)
         vconcat(a.dstPoints[0], b.dstPoints[0], dst);
         std::vector<int> truth(255, 0);
         truth.resize(290, 1);
-        std::uniform_real_distribution<double> ux(0, 800), uy(0, 600);
-        for (int j = 0; j < 290; j++)
-        {
-            src.push_back(Mat(Matx12d(ux(rng), uy(rng))));
-            dst.push_back(Mat(Matx12d(ux(rng), uy(rng))));
-            truth.push_back(-1);
-        }
+        addFalseMatches(290, rng, src, dst, truth);
         std::vector<Mat> H;
         Mat labels;
         const int planes = findMultipleHomographies(src, dst, H, labels);

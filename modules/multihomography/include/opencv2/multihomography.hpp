@@ -457,7 +457,7 @@ struct CV_EXPORTS_W_SIMPLE MultipleHomographiesParams
     //! distance is exponential with mean \f$4\sigma^2\f$), all planes pooled. The
     //! planes are fitted again at the new threshold until it moves by less than 10 % (at most 4
     //! fits, each threshold at most 3 times the previous). The matches are then classified at
-    //! 2.5 times that threshold (see findMultipleHomographies). A fixed value is used for both
+    //! 3 times that threshold (see findMultipleHomographies). A fixed value is used for both
     //! and suits planes whose relief or lens distortion is larger than the noise and of known
     //! size.
     CV_PROP_RW double threshold;
@@ -512,7 +512,9 @@ removal lowers \f$E\f$, the merge of two planes into one refitted plane when tha
 tilted plane fit better than the whole under the transfer distance) and further greedy
 additions alternate until the labels stop changing. Two moves
 follow, each kept when \f$E\f$ ends lower: a plane grown from a proposal on the matches no
-plane explains, and the merge of least increase of \f$E\f$ followed by the alternation. With two or
+plane explains (or, when no proposal would take params.minInliers of them, from proposals
+drawn among those matches alone), and the merge of least increase of \f$E\f$ followed by the
+alternation. With two or
 more planes the homographies are then refined jointly by refineHomographies
 (params.refineMethod), so that they share one camera motion, i.e. one fundamental matrix
 \f$F \sim [e']_\times \mathcal{H}_k\f$ for every k, and the matches are re-assigned to the
@@ -525,10 +527,12 @@ shared motion (of the refinement, or for one plane from its parallax, \f$F = [e'
 \mathcal{H}\f$) recovers outliers that lie within 3 \f$\epsilon\f$ of a plane's homography and
 within \f$\epsilon / 2\f$ of its epipolar line, with most of their neighbours on that plane:
 relief and lens distortion move a plane's matches along the epipolar lines, false matches
-rarely stay on them. With the estimated threshold, the matches are classified (assigned once
-more, and then the epipolar step) at 2.5 times the threshold of the fit: real matches' errors
-have heavier tails than Gaussian noise, and once the planes are fixed a wider threshold only
-adds the false matches that fall near a plane by chance (doc/discovery.md, step 5). A
+rarely stay on them. With the estimated threshold, the matches are classified (the planes whose
+removal lowers \f$E\f$ removed, the matches assigned once more, and then the epipolar step) at 3
+times the threshold of the fit: real matches' errors have heavier tails than Gaussian noise,
+and once the planes are fixed a wider threshold only adds the false matches that fall near a
+plane by chance, while a surface with relief found as two planes becomes one again
+(doc/discovery.md, step 5). A
 threshold given in params.threshold is used for the fit and the classification alike.
 
 The proposals come from spatial neighbours: each plane must occupy its own region of the first
