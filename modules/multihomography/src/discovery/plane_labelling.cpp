@@ -442,9 +442,11 @@ static std::vector<int> unexplainedMatches(const std::vector<std::vector<double>
     return out;
 }
 
-// The rescue's own proposals: samples per unexplained match, and their neighbourhoods in
-// multiples of the proposals' (LabellingProblem::k).
+// The rescue's own proposals: samples per unexplained match (at most kRescueSamplesPerProposal
+// times as many as fitPlanes' proposals, so that their support costs the same order as
+// theirs), and their neighbourhoods in multiples of the proposals' (LabellingProblem::k).
 static const int kRescueSamplesPerMatch = 10;
+static const int kRescueSamplesPerProposal = 4;
 static const int kRescueNeighbours = 2;
 
 // Proposals of 4 neighbouring matches among the matches `among` alone, kRescueSamplesPerMatch
@@ -455,7 +457,8 @@ static const int kRescueNeighbours = 2;
 // matches when they are a fifth of it (3 of 10 give a clean triple with probability 1/120, 6
 // of 20 1/57) and its samples extrapolate further.
 static std::vector<Eigen::Matrix3d> proposalsAmong(const LabellingProblem& P,
-                                                   const std::vector<int>& among, int round)
+                                                   const std::vector<int>& among, int proposals,
+                                                   int round)
 {
     PlanePoints rest;
     rest.src.resize(2, among.size());
@@ -467,7 +470,9 @@ static std::vector<Eigen::Matrix3d> proposalsAmong(const LabellingProblem& P,
     }
     const int k = std::min(kRescueNeighbours * P.k, (int)among.size() - 1);
     return proposeHomographies(rest, nearestNeighbours(rest.src, k), k,
-                               kRescueSamplesPerMatch * (int)among.size(),
+                               (int)std::min<int64_t>(
+                                   kRescueSamplesPerMatch * (int64_t)among.size(),
+                                   kRescueSamplesPerProposal * (int64_t)proposals),
                                P.seed * 1000003u + (uint64_t)round + 1);
 }
 
@@ -523,7 +528,8 @@ PlaneLabelling fitPlanes(const LabellingProblem& P, const std::vector<Eigen::Mat
             consider(proposals[h], s);
         }
         if (bestGain <= lambda && (int)unexplained.size() > P.k)
-            for (const Eigen::Matrix3d& Hr : proposalsAmong(P, unexplained, rescue))
+            for (const Eigen::Matrix3d& Hr :
+                 proposalsAmong(P, unexplained, (int)proposals.size(), rescue))
                 consider(Hr, supportOf(all, Hr, P.threshold, &unexplained));
         if (bestGain <= lambda)
             break;
