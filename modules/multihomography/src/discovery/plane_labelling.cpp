@@ -460,14 +460,7 @@ static std::vector<Eigen::Matrix3d> proposalsAmong(const LabellingProblem& P,
                                                    const std::vector<int>& among, int proposals,
                                                    int round)
 {
-    PlanePoints rest;
-    rest.src.resize(2, among.size());
-    rest.dst.resize(2, among.size());
-    for (size_t i = 0; i < among.size(); i++)
-    {
-        rest.src.col(i) = P.all.src.col(among[i]);
-        rest.dst.col(i) = P.all.dst.col(among[i]);
-    }
+    const PlanePoints rest = selectMatches(P.all, among);
     const int k = std::min(kRescueNeighbours * P.k, (int)among.size() - 1);
     return proposeHomographies(rest, nearestNeighbours(rest.src, k), k,
                                (int)std::min<int64_t>(

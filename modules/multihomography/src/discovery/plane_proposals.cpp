@@ -87,10 +87,8 @@ std::vector<int> nearestNeighbours(const Eigen::Matrix2Xd& x, int k)
     return out;
 }
 
-bool fitHomography(const PlanePoints& all, const std::vector<int>& idx, Eigen::Matrix3d& H)
+PlanePoints selectMatches(const PlanePoints& all, const std::vector<int>& idx)
 {
-    if (idx.size() < 4)
-        return false;
     PlanePoints p;
     p.src.resize(2, idx.size());
     p.dst.resize(2, idx.size());
@@ -99,7 +97,14 @@ bool fitHomography(const PlanePoints& all, const std::vector<int>& idx, Eigen::M
         p.src.col(m) = all.src.col(idx[m]);
         p.dst.col(m) = all.dst.col(idx[m]);
     }
-    const std::vector<PlanePoints> one(1, p);
+    return p;
+}
+
+bool fitHomography(const PlanePoints& all, const std::vector<int>& idx, Eigen::Matrix3d& H)
+{
+    if (idx.size() < 4)
+        return false;
+    const std::vector<PlanePoints> one(1, selectMatches(all, idx));
     Eigen::Matrix3d T, Tp;
     if (!jointNormalization(one, T, Tp))
         return false;

@@ -17,6 +17,9 @@ namespace cv { namespace multihomography { namespace detail {
 //! by a uniform grid search: neighbours[j * k + m]. Fewer than k + 1 points give all the others.
 std::vector<int> nearestNeighbours(const Eigen::Matrix2Xd& x, int k);
 
+//! The matches `idx` of `all`, in that order.
+PlanePoints selectMatches(const PlanePoints& all, const std::vector<int>& idx);
+
 //! The homography (pixels, x' ~ H x) of the matches `idx` of `all`: the normalized DLT, exact
 //! for 4; for more, one reweighting step towards the Sampson minimum (sampsonRefinedHomography),
 //! which the algebraic DLT of a large, strongly perspective plane misses by enough to split it
