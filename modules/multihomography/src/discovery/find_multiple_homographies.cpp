@@ -49,6 +49,13 @@ static const int kThresholdPasses = 4;
 // AdelaideRMF (3 in 16 folds of 17, 2.5 in one); on the synthetic benchmark 2.5 and 3 are within
 // 1.3 times the oracle up to 50 % false matches; discovery.md.
 static const double kClassificationPerThreshold = 3.0;
+// Termination of the joint refinements of discovery (BUNDLE, ML): an accepted step that changes
+// the objective, a chi-square in units of each plane's noise, by less than this. Near the minimum
+// the objective exceeds its minimum by (p - p*)^T J^T J (p - p*), so the homographies are then
+// within a few hundredths of their standard deviation of it, far below what moves a match across
+// a threshold of several sigma. The paper's 1e-10 costs about a fifth of the time on AdelaideRMF
+// for labels identical on all 17 scenes x 10 seeds.
+static const double kRefinementEpsilon = 1e-3;
 
 static void validateDiscoveryParams(const MultipleHomographiesParams& p)
 {
@@ -112,6 +119,7 @@ static bool refineJointly(const PlanePoints& all, const PlaneLabelling& L, int m
     splitByPlane(all, L, src, dst);
     RefineHomographiesParams rp;
     rp.method = method;
+    rp.refinementCriteria.epsilon = kRefinementEpsilon;
     RefineHomographiesReport report;
     try
     {
