@@ -478,6 +478,9 @@ struct CV_EXPORTS_W_SIMPLE MultipleHomographiesParams
     //! Estimator of the final homographies, a cv::RefineHomographiesMethod:
     //! REFINE_HOMOGRAPHIES_BUNDLE by default. With REFINE_HOMOGRAPHIES_DLT each plane keeps its
     //! own least-squares homography and no shared motion is imposed (RANK4 is not accepted).
+    //! BUNDLE and ML stop here when a step changes their chi-square by less than 1e-3, not
+    //! 1e-10: within a few hundredths of a standard deviation of their minimum. For the last
+    //! digits, pass the labelled planes to refineHomographies.
     CV_PROP_RW int refineMethod;
     //! Seed of the proposals' random sampling: the same input and seed give the same output.
     CV_PROP_RW int seed;
