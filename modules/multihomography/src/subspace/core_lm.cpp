@@ -102,8 +102,9 @@ Eigen::Matrix<double, 5, 12> gaugeRows(const CoreModel& m)
     return G;
 }
 
-// Solves A X = B in place by Cholesky, A symmetric; false when a pivot is not positive. At these
-// sizes (4 and 12) the plain loops are several times cheaper than Eigen's blocked LLT.
+// Solves A X = B in place by Cholesky, A symmetric; false, with B untouched, when a pivot is not
+// positive (the callers then solve B by LDLT). At these sizes (4 and 12) the plain loops are
+// several times cheaper than Eigen's blocked LLT.
 template <int K, int C>
 bool choleskySolve(Eigen::Matrix<double, K, K> A, Eigen::Matrix<double, K, C>& B)
 {
@@ -176,7 +177,7 @@ double dampedStep(NormalEquations& ne, const CoreModel& m, double lambda, CoreMo
     }
     Vector12d dg = rhs;
     if (!choleskySolve(S, dg))
-        dg = S.ldlt().solve(rhs);
+        dg = S.ldlt().solve(dg);
     next = m;
     next.u += dg.head<9>();
     next.t += dg.tail<3>();
@@ -206,7 +207,7 @@ void optimalPlaneUnknowns(const std::vector<Vector9d>& h, const std::vector<Colu
         Eigen::Matrix4d A = E.transpose().lazyProduct(WE);
         Eigen::Matrix<double, 4, 1> p = WE.transpose() * h[i];
         A.diagonal().array() += 1e-12 * std::max(A.trace(), 1e-300);
-        if (!choleskySolve(A, p))  // p is left as it was when a pivot fails
+        if (!choleskySolve(A, p))
             p = A.ldlt().solve(p);
         m.d[i] = p[0];
         m.v[i] = p.tail<3>();
