@@ -615,8 +615,9 @@ void printModelTests(const std::vector<SceneResult>& results, const std::vector<
                               return e.name == kPictured[2];
                           }) - est.begin();
     std::cout << "\n## Model test\n\nBA-pro-0 fitted on all inliers: T = sum of planeConsistency "
-                 "against chi^2(5n - 7) (RefineHomographiesReport::modelTest), and BA-pro-0's gain "
-                 "over DLT from the summary\n\n| scene | T | dof | p | rejected at 0.001 | "
+                 "on 5n - 7 dof, its p-value allowing for the estimated noise levels "
+                 "(RefineHomographiesReport::modelTest), and BA-pro-0's gain over DLT from the "
+                 "summary\n\n| scene | T | dof | p | rejected at 0.001 | "
                  "at 0.01 | BA-pro-0 gain |\n|---|---:|---:|---:|---|---|---:|\n";
     for (const SceneResult& r : results)
     {

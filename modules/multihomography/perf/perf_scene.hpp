@@ -11,6 +11,7 @@
 #include "opencv2/multihomography/opencv_compat.hpp"
 #include <opencv2/core.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -37,9 +38,9 @@ struct Scene
 // (centre U(-160, 160)^2, half-size U(64, 96) px, inside the image), its normal tilted by
 // U(0, 50) degrees from the optical axis. Its points are drawn uniformly in the patch (redrawn
 // where their depth is not within 0.5-2 times the centre's) and projected into camera 2 (not
-// clipped). Gaussian noise of kSigma on both coordinates in both views. The planes are
-// transparent: none hides another.
-inline Scene makeScene(int n, int points, int seed)
+// clipped). Gaussian noise of kSigma on both coordinates in both views, `ratio` times that on
+// plane min(2, n - 1) (the same scene otherwise). The planes are transparent: none hides another.
+inline Scene makeScene(int n, int points, int seed, double ratio = 1)
 {
     std::seed_seq seq{seed, n, points};
     std::mt19937_64 rng(seq);
@@ -63,6 +64,7 @@ inline Scene makeScene(int n, int points, int seed)
                            std::sin(tilt) * std::sin(azimuth), std::cos(tilt));
         const double offset = normal.dot(Vec3d(cx / kFocal, cy / kFocal, 1) * depth0);
         Mat src(points, 2, CV_64F), dst(points, 2, CV_64F);
+        const double r = k == std::min(2, n - 1) ? ratio : 1.0;
         for (int j = 0; j < points;)
         {
             const Vec3d ray((cx + uniform(-half, half)) / kFocal,
@@ -71,10 +73,10 @@ inline Scene makeScene(int n, int points, int seed)
             if (!(depth > 0.5 * depth0 && depth < 2 * depth0))
                 continue;
             const Vec3d x2 = R * (ray * depth - C);
-            src.at<double>(j, 0) = kFocal * ray[0] + noise(rng);
-            src.at<double>(j, 1) = kFocal * ray[1] + noise(rng);
-            dst.at<double>(j, 0) = kFocal * x2[0] / x2[2] + noise(rng);
-            dst.at<double>(j, 1) = kFocal * x2[1] / x2[2] + noise(rng);
+            src.at<double>(j, 0) = kFocal * ray[0] + r * noise(rng);
+            src.at<double>(j, 1) = kFocal * ray[1] + r * noise(rng);
+            dst.at<double>(j, 0) = kFocal * x2[0] / x2[2] + r * noise(rng);
+            dst.at<double>(j, 1) = kFocal * x2[1] / x2[2] + r * noise(rng);
             j++;
         }
         sc.src.push_back(src);

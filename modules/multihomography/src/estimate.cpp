@@ -60,13 +60,20 @@ bool planeUndetermined(const PlanePoints& plane, double sigma, double sigmaDst)
     return false;
 }
 
+std::vector<bool> undeterminedPlanes(const std::vector<PlanePoints>& planes,
+                                     const std::vector<double>& sigmas)
+{
+    std::vector<bool> out(planes.size(), false);
+    for (size_t i = 0; i < planes.size() && i < sigmas.size(); i++)
+        out[i] = planeUndetermined(planes[i], sigmas[i], sigmas[i]);
+    return out;
+}
+
 bool somePlaneUndetermined(const std::vector<PlanePoints>& planes,
                            const std::vector<double>& sigmas)
 {
-    for (size_t i = 0; i < planes.size() && i < sigmas.size(); i++)
-        if (planeUndetermined(planes[i], sigmas[i], sigmas[i]))
-            return true;
-    return false;
+    const std::vector<bool> u = undeterminedPlanes(planes, sigmas);
+    return std::find(u.begin(), u.end(), true) != u.end();
 }
 
 HomographyEstimate dltEstimate(const PlanePoints& points, const DltResult& dlt, const Frame& f,
@@ -100,6 +107,7 @@ NoiseLevels noiseLevels(const std::vector<double>& sums, const std::vector<int>&
     {
         const double sigma = dofs[i] > 0 ? std::sqrt(sums[i] / dofs[i]) : pooled;
         nl.sigma.push_back(sigma);
+        nl.dof.push_back(dofs[i] > 0 ? dofs[i] : pooledDof);
         // Noise-free data give sigma = 0; the minimizers of (8) depend only on the relative
         // weights, so a floor (and 1 when everything is exact) keeps the weights finite.
         nl.weightSigma.push_back(pooled > 0 ? std::max(sigma, kRelativeSigmaFloor * pooled) : 1.0);

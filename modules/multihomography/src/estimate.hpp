@@ -53,8 +53,12 @@ std::vector<PlaneDlt> perPlaneDlt(const std::vector<PlanePoints>& pixelPlanes);
 //! `sigmaDst` in the second), so the noise alone could put them there.
 bool planeUndetermined(const PlanePoints& plane, double sigma, double sigmaDst);
 
-//! planeUndetermined for some plane of `planes` (pixels), each at its noise level `sigmas[i]`
-//! in both views.
+//! planeUndetermined for each plane of `planes` (pixels), at its noise level `sigmas[i]` in both
+//! views (false where `sigmas` has no entry).
+std::vector<bool> undeterminedPlanes(const std::vector<PlanePoints>& planes,
+                                     const std::vector<double>& sigmas);
+
+//! Whether undeterminedPlanes holds for some plane.
 bool somePlaneUndetermined(const std::vector<PlanePoints>& planes,
                            const std::vector<double>& sigmas);
 
@@ -95,6 +99,8 @@ struct NoiseLevels
 {
     std::vector<double> sigma;        // reported: sqrt(Sampson / (2p - 8)), pooled when p = 4
     std::vector<double> weightSigma;  // for the relative weights of (8): never 0
+    std::vector<int> dof;             // degrees of freedom of sigma (the pooled ones' when
+                                      // p = 4); 0 when no plane has more than 4 points
 };
 
 //! The noise levels of report.sigmas: from each plane's minimal Sampson error.

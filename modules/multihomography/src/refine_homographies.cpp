@@ -211,9 +211,11 @@ double refineWithReport(InputArrayOfArrays srcPoints, InputArrayOfArrays dstPoin
     const int n = (int)planes.size();
     const std::vector<PlaneDlt> dlts = perPlaneDlt(planes);
     MethodResult result = runMethod(planes, dlts, input.initial, params, covariances);
-    if (somePlaneUndetermined(planes, result.sigmas))
+    const std::vector<bool> undetermined = undeterminedPlanes(planes, result.sigmas);
+    if (std::find(undetermined.begin(), undetermined.end(), true) != undetermined.end())
         result.status |= REFINE_HOMOGRAPHIES_PLANE_UNDETERMINED;
-    const ModelTest test = testModel(params, result.planeConsistency);
+    const ModelTest test = testModel(params, result.planeConsistency,
+                                     sampsonNoiseLevels(dlts).dof, undetermined);
     if (test.rejected)
     {
         result.status |= REFINE_HOMOGRAPHIES_MODEL_REJECTED;

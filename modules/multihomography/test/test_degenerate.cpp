@@ -188,8 +188,9 @@ TEST(MultiHomography_Degenerate, two_identical_planes)
 // A plane through the first camera's centre is seen edge-on: its points lie on a line in view 1
 // up to the noise, and its homography (singular in truth) is not determined; its DLT fits the
 // noise (error index about 100 px). SUBSPACE flags it (INCONSISTENT_PLANE) and returns that DLT;
-// BUNDLE forces the shared motion on it (about 5 px) and its model test rejects the scene. Every
-// method sets PLANE_UNDETERMINED (see doc/api.md).
+// BUNDLE forces the shared motion on it (about 5 px). Every method sets PLANE_UNDETERMINED (see
+// doc/api.md), and the model test leaves that plane out: the motion is shared, and the two other
+// planes pass (the plane's excess over a DLT that fits the noise made it reject all 10 scenes).
 TEST(MultiHomography_Degenerate, plane_through_a_camera_centre)
 {
     const Summary s = summarize("plane through camera 1's centre", 10, [](int seed) {
@@ -209,7 +210,7 @@ TEST(MultiHomography_Degenerate, plane_through_a_camera_centre)
     for (int m : kMethods)
         EXPECT_GE(s.flagged[m][9], 8) << kNames[m];  // PLANE_UNDETERMINED
     EXPECT_GE(s.flagged[REFINE_HOMOGRAPHIES_SUBSPACE][5], 8);  // INCONSISTENT_PLANE
-    EXPECT_GE(s.flagged[REFINE_HOMOGRAPHIES_BUNDLE][7], 8);    // MODEL_REJECTED
+    EXPECT_LE(s.flagged[REFINE_HOMOGRAPHIES_BUNDLE][7], 1);    // MODEL_REJECTED
     EXPECT_LT(s.error[REFINE_HOMOGRAPHIES_BUNDLE], 0.2 * s.error[REFINE_HOMOGRAPHIES_DLT]);
 }
 

@@ -101,6 +101,84 @@ TEST(MultiHomography_ModelTest, rarely_rejects_a_shared_motion)
     EXPECT_LT(sum / 100, 2.0 * 8);  // the mean statistic is near its dof (8)
 }
 
+// Few points per plane estimate each plane's noise poorly (8 points: 8 degrees of freedom), and T
+// then has a heavier tail than chi^2(5n - 7): the p-value allows for it. Read against chi^2, 27 of
+// these 200 scenes were rejected at 0.01 (mean T / dof 1.37); now at most 6 (4 measured), and the
+// p-values are about uniform (mean 0.5; 0.52 measured).
+TEST(MultiHomography_ModelTest, level_holds_with_few_points_per_plane)
+{
+    SyntheticSceneParams sp;
+    sp.numPlanes = 5;
+    sp.pointsPerPlane = 8;
+    int rejected = 0, scenes = 0;
+    double sumP = 0;
+    for (int seed = 0; seed < 200; seed++)
+    {
+        const SyntheticScene sc = sceneWithRetries(sp, seed);
+        RefineHomographiesParams p = params(REFINE_HOMOGRAPHIES_BUNDLE);
+        p.modelSignificance = 0.01;
+        std::vector<Mat> H;
+        RefineHomographiesReport r;
+        refineHomographies(sc.srcPoints, sc.dstPoints, H, r, p);
+        ASSERT_GT(r.modelTestDof, 0);  // 28 of these scenes leave out a PLANE_UNDETERMINED plane
+        rejected += (r.status & REFINE_HOMOGRAPHIES_MODEL_REJECTED) != 0;
+        sumP += r.modelTestPValue;
+        scenes++;
+    }
+    EXPECT_LE(rejected, 6);
+    EXPECT_NEAR(0.5, sumP / scenes, 0.1);
+}
+
+// A plane whose points lie in a band 1 px wide in the first view (PLANE_UNDETERMINED) is left
+// out: T sums the other planes' consistencies, on 5 * 3 - 7 degrees of freedom.
+TEST(MultiHomography_ModelTest, leaves_out_an_undetermined_plane)
+{
+    SyntheticScene sc = scene(4, 4);
+    RNG rng(7);
+    Mat& src = sc.srcPoints[3];
+    Mat& dst = sc.dstPoints[3];
+    const Mat clean = sc.cleanSrc[3];
+    const double mid = cv::mean(clean.col(1))[0];
+    const Matx33d H = sc.homographies[3];
+    for (int j = 0; j < clean.rows; j++)
+    {
+        const Vec3d x(clean.at<double>(j, 0), mid + 0.5 * rng.uniform(-1.0, 1.0), 1);
+        const Vec3d y = H * x;
+        src.at<double>(j, 0) = x[0] + rng.gaussian(1.0);
+        src.at<double>(j, 1) = x[1] + rng.gaussian(1.0);
+        dst.at<double>(j, 0) = y[0] / y[2] + rng.gaussian(1.0);
+        dst.at<double>(j, 1) = y[1] / y[2] + rng.gaussian(1.0);
+    }
+    for (int method : {REFINE_HOMOGRAPHIES_BUNDLE, REFINE_HOMOGRAPHIES_ML})
+    {
+        SCOPED_TRACE(method);
+        std::vector<Mat> H4;
+        RefineHomographiesReport r;
+        refineHomographies(sc.srcPoints, sc.dstPoints, H4, r, params(method));
+        ASSERT_NE(0, r.status & REFINE_HOMOGRAPHIES_PLANE_UNDETERMINED);
+        ASSERT_EQ(4u, r.planeConsistency.size());
+        EXPECT_EQ(8, r.modelTestDof);
+        EXPECT_NEAR(r.planeConsistency[0] + r.planeConsistency[1] + r.planeConsistency[2],
+                    r.modelTest, 1e-12 * r.modelTest);
+    }
+}
+
+// With 4 points on every plane no noise level can be estimated: the test is not run.
+TEST(MultiHomography_ModelTest, not_run_without_a_noise_level)
+{
+    SyntheticSceneParams sp;
+    sp.numPlanes = 4;
+    sp.pointsPerPlane = 4;
+    const SyntheticScene sc = sceneWithRetries(sp, 2);
+    std::vector<Mat> H;
+    RefineHomographiesReport r;
+    refineHomographies(sc.srcPoints, sc.dstPoints, H, r, params(REFINE_HOMOGRAPHIES_BUNDLE));
+    EXPECT_EQ(-1, r.modelTest);
+    EXPECT_EQ(0, r.modelTestDof);
+    EXPECT_EQ(-1, r.modelTestPValue);
+    EXPECT_EQ(0, r.status & REFINE_HOMOGRAPHIES_MODEL_REJECTED);
+}
+
 // One plane moves on its own: plane 4 is taken from another scene, seen by other cameras. No
 // shared motion explains it: BUNDLE's and ML's tests reject, and with independentIfRejected the
 // homographies are exactly the DLT's.

@@ -549,25 +549,48 @@ TEST(MultiHomography_Numerics, core_solver_has_no_slow_tail)
     EXPECT_LE(worst, 100);
 }
 
-// The chi-square upper tail of the model test against the quantiles of the exact distribution
-// (standard tables, e.g. NIST/SEMATECH e-Handbook 1.3.6.7.4): absolute error below 2e-3 and
-// relative error below 15 % down to p = 0.001, from 3 degrees of freedom on; and the quantile
-// function is its inverse.
-TEST(MultiHomography_Numerics, chi_square_upper_tail_matches_tables)
+// The chi-square quantile (Wilson-Hilferty) of the consistency threshold and the single-homography
+// tests against standard tables (NIST/SEMATECH e-Handbook 1.3.6.7.4): within 2 % from 3 degrees of
+// freedom on, down to p = 0.001; and the exact tail there (an F tail with d2 -> infinity) within
+// 15 % of p.
+TEST(MultiHomography_Numerics, chi_square_quantile_matches_tables)
 {
-    struct Row { double dof, x, p; };
-    const Row rows[] = {{3, 7.815, 0.05},  {3, 11.345, 0.01}, {3, 16.266, 0.001},
-                        {8, 15.507, 0.05}, {8, 20.090, 0.01}, {8, 26.124, 0.001},
-                        {23, 35.172, 0.05}, {23, 41.638, 0.01}, {23, 49.728, 0.001},
-                        {5, 4.351, 0.5}};
+    struct Row { double dof, x, z, p; };
+    const Row rows[] = {{3, 7.815, 1.645, 0.05},  {3, 11.345, 2.326, 0.01},
+                        {3, 16.266, 3.090, 0.001}, {8, 15.507, 1.645, 0.05},
+                        {8, 20.090, 2.326, 0.01},  {8, 26.124, 3.090, 0.001},
+                        {23, 35.172, 1.645, 0.05}, {23, 41.638, 2.326, 0.01},
+                        {23, 49.728, 3.090, 0.001}};
     for (const Row& r : rows)
     {
-        const double p = chiSquareUpperTail(r.x, r.dof);
-        EXPECT_NEAR(r.p, p, 2e-3) << r.dof << " " << r.x;
-        EXPECT_LT(std::abs(p - r.p) / r.p, 0.15) << r.dof << " " << r.x;
+        const double q = chiSquareQuantile(r.dof, r.z);
+        EXPECT_LT(std::abs(q - r.x) / r.x, 0.02) << r.dof << " " << r.p;
+        const double p = fisherUpperTail(q / r.dof, r.dof, 1e9);
+        EXPECT_LT(std::abs(p - r.p) / r.p, 0.15) << r.dof << " " << r.p;
+        EXPECT_NEAR(r.p, fisherUpperTail(r.x / r.dof, r.dof, 1e9), 2e-3 * r.p) << r.dof;
     }
-    EXPECT_NEAR(0.001, chiSquareUpperTail(chiSquareQuantile(8, 3.09), 8), 1e-5);
-    EXPECT_GT(chiSquareUpperTail(0.0, 8), 0.999);
+}
+
+// The F upper tail of the model test: exact where it has a closed form (d1 = 2:
+// P(F > x) = (1 + 2x / d2)^(-d2 / 2), and exp(-x) as d2 grows), and against quantiles of F(5, 10)
+// elsewhere (0.05 and 0.01: NIST/SEMATECH e-Handbook 1.3.6.7.3; 0.001: SciPy's f.isf).
+TEST(MultiHomography_Numerics, fisher_upper_tail_matches_closed_forms_and_tables)
+{
+    for (double d2 : {1.0, 2.0, 3.5, 10.0, 47.0, 800.0})
+        for (double x : {0.01, 0.3, 1.0, 4.0, 30.0, 1e3})
+        {
+            const double exact = std::pow(1 + 2 * x / d2, -d2 / 2);
+            EXPECT_NEAR(exact, fisherUpperTail(x, 2, d2), 1e-10 * exact) << d2 << " " << x;
+        }
+    for (double x : {0.1, 1.0, 5.0, 12.0})
+        EXPECT_NEAR(std::exp(-x), fisherUpperTail(x, 2, 1e9), 1e-5 * std::exp(-x)) << x;
+    struct Row { double x, p; };
+    for (const Row& r : {Row{3.326, 0.05}, Row{5.636, 0.01}, Row{10.48, 0.001}})
+        EXPECT_NEAR(r.p, fisherUpperTail(r.x, 5, 10), 1e-3 * r.p) << r.x;
+    EXPECT_EQ(1.0, fisherUpperTail(0.0, 5, 10));
+    EXPECT_LT(fisherUpperTail(1e6, 5, 10), 1e-20);
+    // Symmetry: P(F(d1, d2) > x) = 1 - P(F(d2, d1) > 1 / x).
+    EXPECT_NEAR(1 - fisherUpperTail(1 / 1.7, 9, 4), fisherUpperTail(1.7, 4, 9), 1e-12);
 }
 
 } // namespace

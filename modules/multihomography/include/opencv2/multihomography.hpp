@@ -317,15 +317,22 @@ struct CV_EXPORTS_W_SIMPLE RefineHomographiesReport
     CV_PROP_RW Mat rotation;
     CV_PROP_RW Mat translation;
     //! Model test: does one motion explain all planes? The statistic is the sum of
-    //! `planeConsistency` over the planes,
+    //! `planeConsistency` over the m planes whose homography is determined (all n but those
+    //! that set REFINE_HOMOGRAPHIES_PLANE_UNDETERMINED, whose DLT fits part of the noise),
     //! \f[T = \sum_i \frac{S_i(\hat{\mathcal{H}}_i) - S_i(\mathcal{H}^{DLT}_i)}{\hat\sigma_i^2},\f]
-    //! with \f$S_i\f$ the Sampson error of plane i: the joint fit has \f$3n + 7\f$ unknowns
-    //! (\f$3n + 5\f$ calibrated) against \f$8n\f$ for independent homographies, so \f$T\f$
-    //! is about \f$\chi^2\f$ with `modelTestDof` \f$= 5n - 7\f$ (\f$5n - 5\f$) degrees of
+    //! with \f$S_i\f$ the Sampson error of plane i: the joint fit has \f$3m + 7\f$ unknowns
+    //! (\f$3m + 5\f$ calibrated) against \f$8m\f$ for independent homographies, so \f$T\f$
+    //! is about \f$\chi^2\f$ with `modelTestDof` \f$= 5m - 7\f$ (\f$5m - 5\f$) degrees of
     //! freedom when the model holds (a likelihood-ratio test of the nested models).
-    //! `modelTestPValue` is \f$P(\chi^2 > T)\f$ (Wilson-Hilferty approximation). Computed by
-    //! BUNDLE and ML only, whose homographies nearly minimize the Sampson error under the model
-    //! (the statistic is then a likelihood ratio); -1, 0, -1 for the other methods. SUBSPACE
+    //! `modelTestPValue` is the upper tail of T when the model holds, allowing for each
+    //! \f$\hat\sigma_i\f$ being estimated on \f$2p_i - 8\f$ degrees of freedom (the pooled
+    //! ones for a plane of 4 points): T is taken as a scaled F distribution with `modelTestDof`
+    //! and \f$e\f$ degrees of freedom, its mean and variance matched (doc/method.md, Step 11);
+    //! with many points per plane \f$e \to \infty\f$ and it is \f$P(\chi^2 > T)\f$. Computed
+    //! by BUNDLE and ML only, whose homographies nearly minimize the Sampson error under the model
+    //! (the statistic is then a likelihood ratio); -1, 0, -1 for the other methods, when fewer
+    //! than 2 planes are determined, and when no plane has more than 4 points (no noise level
+    //! can be estimated). SUBSPACE
     //! instead gives each plane that does not fit the motion its own DLT
     //! (REFINE_HOMOGRAPHIES_INCONSISTENT_PLANE).
     CV_PROP_RW double modelTest;

@@ -30,12 +30,17 @@ struct ModelTest
     bool rejected = false;
 };
 
-/** Only for BUNDLE and ML with n >= 2 (otherwise not run: -1, 0, -1): the statistic is a
+/** Only for BUNDLE and ML with at least 2 determined planes (`undetermined` false) and some plane
+of more than 4 points (otherwise not run: -1, 0, -1). The statistic sums the consistencies of the
+m determined planes, on 5m - 7 (5m - 5) degrees of freedom; `noiseDof` holds the degrees of
+freedom of each plane's noise level (NoiseLevels::dof), from which the p-value allows for the
+noise levels being estimated. The statistic is a
 likelihood ratio when the joint homographies minimize the Sampson error under the model, which
 they nearly do; SUBSPACE's do not (its statistic runs high on data that satisfy the model), and
 it protects its planes one by one instead (INCONSISTENT_PLANE). */
 ModelTest testModel(const RefineHomographiesParams& params,
-                    const std::vector<double>& planeConsistency);
+                    const std::vector<double>& planeConsistency, const std::vector<int>& noiseDof,
+                    const std::vector<bool>& undetermined);
 
 }}} // namespace cv::multihomography::detail
 
