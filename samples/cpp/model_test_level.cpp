@@ -11,36 +11,21 @@
 // p-value is uniform).
 //   model_test_level [--planes=2,3,5,10,30,100] [--points=5,6,8,20,100,300] [--ratios=1,5]
 //                    [--scenes=1000] [--large-scenes=200] [--method=bundle|ml]
-// --large-scenes applies to cells of at least 3000 points (30 x 100 and larger). The full grid
-// takes about 50 minutes on one core.
+// --large-scenes applies to cells of at least 3000 points (30 x 100 and larger). The grid of
+// doc/method.md (Step 11) took 10-16 minutes per command there.
 
 #include "opencv2/multihomography/opencv_compat.hpp"
 #include <opencv2/core/utility.hpp>
 #include <opencv2/multihomography.hpp>
 
 #include "perf_scene.hpp"  // modules/multihomography/perf: makeScene, shared with the perf tests
+#include "sample_common.hpp"
 
 #include <cstdio>
-#include <sstream>
 #include <string>
 #include <vector>
 
 using namespace cv;
-
-namespace {
-
-std::vector<double> parseList(const std::string& s)
-{
-    std::vector<double> out;
-    std::stringstream ss(s);
-    std::string item;
-    while (std::getline(ss, item, ','))
-        if (!item.empty())
-            out.push_back(std::stod(item));
-    return out;
-}
-
-} // namespace
 
 int main(int argc, char** argv)
 {
@@ -65,15 +50,38 @@ int main(int argc, char** argv)
     RefineHomographiesParams params;
     params.method = method == "ml" ? REFINE_HOMOGRAPHIES_ML : REFINE_HOMOGRAPHIES_BUNDLE;
     params.modelSignificance = 0;  // the rejections are counted here, at both levels
+    std::vector<int> planeCounts, pointCounts;
+    std::vector<double> ratios;
+    try
+    {
+        for (const std::string& s : sample::splitList(parser.get<std::string>("planes")))
+            planeCounts.push_back(std::stoi(s));
+        for (const std::string& s : sample::splitList(parser.get<std::string>("points")))
+            pointCounts.push_back(std::stoi(s));
+        for (const std::string& s : sample::splitList(parser.get<std::string>("ratios")))
+            ratios.push_back(std::stod(s));
+    }
+    catch (const std::exception&)  // std::stoi, std::stod
+    {
+        std::fprintf(stderr, "--planes, --points and --ratios take comma-separated numbers\n");
+        return 1;
+    }
+    for (int n : planeCounts)
+        for (int p : pointCounts)
+            for (double ratio : ratios)
+                if (n < 2 || p < 4 || !(ratio >= 0))
+                {
+                    std::fprintf(stderr, "expected planes >= 2, points >= 4 and ratios >= 0\n");
+                    return 1;
+                }
     std::printf("Model test of %s on scenes where one motion holds (makeScene, sigma = 1 px)\n\n"
                 "| planes | points per plane | r | scenes | not run | mean T / dof | "
                 "rejected at 0.001 | at 0.01 | mean p |\n|---:|---:|---:|---:|---:|---:|---:|---:|"
                 "---:|\n", method == "ml" ? "ML" : "BUNDLE");
-    for (double planes : parseList(parser.get<std::string>("planes")))
-        for (double points : parseList(parser.get<std::string>("points")))
-            for (double ratio : parseList(parser.get<std::string>("ratios")))
+    for (int n : planeCounts)
+        for (int p : pointCounts)
+            for (double ratio : ratios)
             {
-                const int n = (int)planes, p = (int)points;
                 const int scenes = n * p >= 3000 ? parser.get<int>("large-scenes")
                                                  : parser.get<int>("scenes");
                 int run = 0, notRun = 0, at3 = 0, at2 = 0;
