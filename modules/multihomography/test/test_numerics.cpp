@@ -21,6 +21,7 @@
 #include "subspace/translation.hpp"
 #include "refinement/cost_transfer.hpp"
 #include "refinement/cost_transfer_general.hpp"
+#include "refinement/refinement_estimator.hpp"
 #include "discovery/plane_proposals.hpp"
 #include "estimate.hpp"
 #include "../perf/perf_scene.hpp"  // makeScene, the benchmark's scenes
@@ -591,6 +592,59 @@ TEST(MultiHomography_Numerics, fisher_upper_tail_matches_closed_forms_and_tables
     EXPECT_LT(fisherUpperTail(1e6, 5, 10), 1e-20);
     // Symmetry: P(F(d1, d2) > x) = 1 - P(F(d2, d1) > 1 / x).
     EXPECT_NEAR(1 - fisherUpperTail(1 / 1.7, 9, 4), fisherUpperTail(1.7, 4, 9), 1e-12);
+}
+
+// The model test's p-value (testModel) against draws of its own model: T = sum of m terms
+// k nu_i Q_i / Y_i, Q_i ~ chi^2(k), Y_i ~ chi^2(nu_i), k = (5m - 7) / m. Noise levels on few
+// degrees of freedom (nu 2: planes of 5 points; 4: of 6 points) give T a power-law tail that a
+// moment-matched F alone misses.
+TEST(MultiHomography_Numerics, model_test_p_value_matches_monte_carlo)
+{
+    struct Setting { int m; std::vector<int> nu; bool holds = true; };
+    RefineHomographiesParams params;
+    params.method = REFINE_HOMOGRAPHIES_BUNDLE;
+    const int draws = 20000;
+    for (const Setting& s : {Setting{2, {4}}, Setting{3, {12}}, Setting{5, {2}}, Setting{10, {3}},
+                             Setting{30, {4}}, Setting{30, {2, 4, 6, 8, 12}},
+                             Setting{100, {4, 40}}, Setting{100, {2}, false}})
+    {
+        std::mt19937_64 rng(77 + s.m);
+        const double k = (5.0 * s.m - 7) / s.m;
+        std::chi_squared_distribution<double> q(k);
+        std::vector<std::chi_squared_distribution<double>> y;
+        std::vector<int> nu;
+        for (int i = 0; i < s.m; i++)
+        {
+            nu.push_back(s.nu[i % s.nu.size()]);
+            y.emplace_back(nu.back());
+        }
+        int at3 = 0, at2 = 0;
+        double sumP = 0;
+        std::vector<double> c(s.m);
+        for (int j = 0; j < draws; j++)
+        {
+            for (int i = 0; i < s.m; i++)
+                c[i] = q(rng) * nu[i] / y[i](rng);
+            const ModelTest t = testModel(params, c, nu, std::vector<bool>(s.m, false));
+            at3 += t.pValue < 0.001;
+            at2 += t.pValue < 0.01;
+            sumP += t.pValue;
+        }
+        std::printf("[numerics] model test, m %d, nu %d..%d: rejected at 0.001 %.2f %%, at 0.01 "
+                    "%.2f %%, mean p %.3f\n", s.m, s.nu.front(), s.nu.back(),
+                    100.0 * at3 / draws, 100.0 * at2 / draws, sumP / draws);
+        if (!s.holds)  // 100 planes of 5 points: the one setting measured where it does not hold
+        {
+            EXPECT_LE(at2, 2000);
+            continue;
+        }
+        // Within 2x of the level (0.001 by its sampling error too: 20 expected).
+        EXPECT_GE(at3, 8) << s.m;
+        EXPECT_LE(at3, 45) << s.m;
+        EXPECT_GE(at2, 100) << s.m;
+        EXPECT_LE(at2, 400) << s.m;
+        EXPECT_NEAR(0.5, sumP / draws, 0.15) << s.m;
+    }
 }
 
 } // namespace

@@ -327,8 +327,10 @@ struct CV_EXPORTS_W_SIMPLE RefineHomographiesReport
     //! `modelTestPValue` is the upper tail of T when the model holds, allowing for each
     //! \f$\hat\sigma_i\f$ being estimated on \f$2p_i - 8\f$ degrees of freedom (the pooled
     //! ones for a plane of 4 points): T is taken as a scaled F distribution with `modelTestDof`
-    //! and \f$e\f$ degrees of freedom, its mean and variance matched (doc/method.md, Step 11);
-    //! with many points per plane \f$e \to \infty\f$ and it is \f$P(\chi^2 > T)\f$. Computed
+    //! and \f$e\f$ degrees of freedom, its mean and variance matched (doc/method.md, Step 11),
+    //! plus the heavy tail of each plane of 5 or 6 points (whose \f$1/\hat\sigma_i^2\f$ has
+    //! infinite variance); with many points per plane \f$e \to \infty\f$ and it is
+    //! \f$P(\chi^2 > T)\f$. With 5 or 6 points per plane the test is conservative. Computed
     //! by BUNDLE and ML only, whose homographies nearly minimize the Sampson error under the model
     //! (the statistic is then a likelihood ratio); -1, 0, -1 for the other methods, when fewer
     //! than 2 planes are determined, and when no plane has more than 4 points (no noise level
