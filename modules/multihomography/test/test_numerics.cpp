@@ -600,13 +600,13 @@ TEST(MultiHomography_Numerics, fisher_upper_tail_matches_closed_forms_and_tables
 // moment-matched F alone misses.
 TEST(MultiHomography_Numerics, model_test_p_value_matches_monte_carlo)
 {
-    struct Setting { int m; std::vector<int> nu; bool holds = true; };
+    struct Setting { int m; std::vector<int> nu; };
     RefineHomographiesParams params;
     params.method = REFINE_HOMOGRAPHIES_BUNDLE;
     const int draws = 20000;
     for (const Setting& s : {Setting{2, {4}}, Setting{3, {12}}, Setting{5, {2}}, Setting{10, {3}},
                              Setting{30, {4}}, Setting{30, {2, 4, 6, 8, 12}},
-                             Setting{100, {4, 40}}, Setting{100, {2}, false}})
+                             Setting{100, {4, 40}}, Setting{100, {2}}, Setting{100, {2, 40}}})
     {
         std::mt19937_64 rng(77 + s.m);
         const double k = (5.0 * s.m - 7) / s.m;
@@ -633,11 +633,6 @@ TEST(MultiHomography_Numerics, model_test_p_value_matches_monte_carlo)
         std::printf("[numerics] model test, m %d, nu %d..%d: rejected at 0.001 %.2f %%, at 0.01 "
                     "%.2f %%, mean p %.3f\n", s.m, s.nu.front(), s.nu.back(),
                     100.0 * at3 / draws, 100.0 * at2 / draws, sumP / draws);
-        if (!s.holds)  // 100 planes of 5 points: the one setting measured where it does not hold
-        {
-            EXPECT_LE(at2, 2000);
-            continue;
-        }
         // Within 2x of the level (0.001 by its sampling error too: 20 expected).
         EXPECT_GE(at3, 8) << s.m;
         EXPECT_LE(at3, 45) << s.m;

@@ -16,24 +16,73 @@ namespace cv { namespace multihomography { namespace detail {
 
 namespace {
 
-// Noise degrees of freedom below which the variance of 1 / sigma_i^2 is infinite: such planes
-// (5 or 6 points) enter the moments of the F with this many.
-const double kSmallestNoiseDof = 5;
-// Below this the mean is infinite: a plane of 5 points is placed at the mean of 3.
-const double kSmallestLocationDof = 3;
+// Noise degrees of freedom below which the variance of 1 / sigma_i^2 is infinite (planes of 5
+// or 6 points): such planes enter the F with truncated moments, and add their heavy tail.
+const int kSmallestNoiseDof = 5;
 
-// E[nu / chi^2(nu)] with nu taken as at least `smallest`.
-double termMean(int nu, double smallest)
+// The exponential integral E1(x) = int_x^inf e^-t / t dt: its series for x <= 1, else its
+// continued fraction (modified Lentz).
+double exponentialIntegral(double x)
 {
-    const double v = std::max((double)nu, smallest);
-    return v / (v - 2);
+    CV_Assert(x > 0);
+    if (x <= 1)
+    {
+        double sum = 0, term = 1;
+        for (int j = 1; j < 100; j++)
+        {
+            term *= -x / j;
+            sum -= term / j;
+            if (std::abs(term) < 1e-17 * std::abs(sum))
+                break;
+        }
+        return -0.57721566490153286 - std::log(x) + sum;
+    }
+    const double tiny = 1e-300;
+    double b = x + 1, c = 1 / tiny, d = 1 / b, h = d;
+    for (int j = 1; j < 1000; j++)
+    {
+        const double an = -(double)j * j;
+        b += 2;
+        d = 1 / (an * d + b);
+        c = b + an / c;
+        const double delta = c * d;
+        h *= delta;
+        if (std::abs(delta - 1) < 1e-16)
+            break;
+    }
+    return h * std::exp(-x);
 }
 
-// E[(s Q)^2] for s = nu / chi^2(nu), Q ~ chi^2(k), nu taken as at least kSmallestNoiseDof.
-double termSecondMoment(int nu, double k)
+// The moments of s = nu / Y, Y ~ chi^2(nu), that the F takes for a plane among m: E[s], E[s^2];
+// for nu <= 4 (where E[s^2] is infinite) truncated, E[s^j; s <= tau] with P(s > tau) = 1 / m,
+// the part of s that one of m planes reaches; beyond tau is the heavy tail's. With u = Y / 2 at
+// tau: nu = 2 gives E1(u) and e^-u / u - E1(u), nu = 4 gives 2 e^-u and 4 E1(u). nu = 1 and 3,
+// which 2p - 8 and the pooled sums never give, take nu = 2's.
+struct NoiseMoments
 {
-    const double v = std::max((double)nu, kSmallestNoiseDof);
-    return v * v / ((v - 2) * (v - 4)) * (k * k + 2 * k);
+    double m1, m2;
+};
+
+NoiseMoments noiseMoments(int nu, int m)
+{
+    if (nu >= kSmallestNoiseDof)
+        return {nu / (nu - 2.0), (double)nu * nu / ((nu - 2.0) * (nu - 4.0))};
+    const double q = 1.0 / std::max(m, 2);
+    if (nu <= 3)
+    {
+        const double u = -std::log1p(-q);  // P(Y < 2u) = 1 - e^-u = q
+        const double e1 = exponentialIntegral(u);
+        return {e1, std::exp(-u) / u - e1};
+    }
+    // P(Y < 2u) = 1 - e^-u (1 + u) = q, increasing in u: bisection.
+    double lo = 0, hi = 50;
+    for (int it = 0; it < 100; it++)
+    {
+        const double u = 0.5 * (lo + hi);
+        (1 - std::exp(-u) * (1 + u) < q ? lo : hi) = u;
+    }
+    const double u = 0.5 * (lo + hi);
+    return {2 * std::exp(-u), 4 * exponentialIntegral(u)};
 }
 
 } // namespace
@@ -56,19 +105,20 @@ double termSecondMoment(int nu, double k)
    Var / E^2 = 2 (d + e - 2) / (d (e - 4)) gives e, and a = E (1 - 2 / e). As every nu grows,
    e -> infinity and a F(d, e) -> chi^2(d).
 
-   The F's tail is too light when some nu_i <= 4 (5 or 6 points): each term s_i Q_i = k F(k, nu_i)
-   then has infinite variance (the moments above take nu_i as 5), and for nu_i <= 2 an infinite
-   mean. Far out, T is large because one term is ("one big jump"). So the p-value adds to the F's
-   each such plane's heavy tail beyond a light one of the same (clamped) mean and variance, at the
-   rest's location:
+   With nu_i <= 4 (5 or 6 points) the term s_i Q_i = k F(k, nu_i) has infinite variance, and
+   for nu_i <= 2 an infinite mean: its tail is a power law of index nu_i / 2, and the sum of m
+   such terms is not near any F. Such a plane enters the moments above truncated: m1, m2 are
+   E[s^j; s <= tau], P(s > tau) = 1 / m (noiseMoments), the part of s_i that one of the m planes
+   reaches. Beyond it, T is large because one term is ("one big jump"), so the p-value adds each
+   such plane's heavy tail beyond a light one of the same truncated mean and variance, at the
+   rest's mean:
 
        p = P_F + sum_{nu_i <= 4} max(0, P(k F(k, nu_i) > y_i) - P(G_i > y_i)),
-       y_i = T - (L - l_i),
+       y_i = T - (E[T] - k m1_i),
 
-   G_i the gamma of the moments above, l_i = k m1 with nu_i taken as at least 3, L = sum_i l_i.
-   In the bulk both tails are near 1 and p is the F's. Against draws of this very model
-   (model_test_p_value_matches_monte_carlo) p rejects 0.06-0.14 % at 0.001 and 0.9-1.5 % at 0.01
-   for 2 to 100 planes with nu 2 and 4 among them, but 0.7 % and 5.2 % with 100 planes of nu = 2.
+   G_i the gamma of k m1_i and its variance. In the bulk both tails are near 1 and p is the F's.
+   Against draws of this very model (model_test_p_value_matches_monte_carlo) p rejects
+   0.09-0.14 % at 0.001 and 0.9-1.6 % at 0.01 for 2 to 100 planes with nu 2 and 4 among them.
    The fits' T is lighter-tailed than the model: a plane whose sigma_i came out low weighs more in
    the joint fit, which then bends towards it (5 planes of 6 points: c_i / s_i averages 4.8 on the
    half of the planes with the larger sigma_i, 1.9 on the 1 % with the smallest, k = 3.6), so the
@@ -100,15 +150,17 @@ ModelTest testModel(const RefineHomographiesParams& params,
         t.statistic += c;
     t.dof = 5 * m - (calibrated ? 5 : 7);
     const double d = t.dof, k = d / m;
-    double mean = 0, variance = 0, location = 0;
+    // Planes of equal nu share their moments and tail.
     std::map<int, int> planesOfDof;
     for (int nu : dof)
-    {
-        const double m1 = termMean(nu, kSmallestNoiseDof);
-        mean += k * m1;
-        variance += termSecondMoment(nu, k) - m1 * m1 * k * k;
-        location += k * termMean(nu, kSmallestLocationDof);
         planesOfDof[nu]++;
+    double mean = 0, variance = 0;
+    std::map<int, NoiseMoments> moments;
+    for (const std::pair<const int, int>& g : planesOfDof)
+    {
+        const NoiseMoments s = moments[g.first] = noiseMoments(g.first, m);
+        mean += g.second * k * s.m1;
+        variance += g.second * (s.m2 * (k * k + 2 * k) - s.m1 * s.m1 * k * k);
     }
     // With x = d Var / E^2 - 2 (0 for chi^2(d)), e = 4 + (2d + 4) / x.
     const double excess = d * variance / (mean * mean) - 2;
@@ -121,9 +173,9 @@ ModelTest testModel(const RefineHomographiesParams& params,
         const int nu = g.first;
         if (nu >= kSmallestNoiseDof)
             break;  // ascending: the F's moments hold the rest
-        const double m1 = termMean(nu, kSmallestNoiseDof);
-        const double mu = k * m1, var = termSecondMoment(nu, k) - mu * mu;
-        const double y = t.statistic - (location - k * termMean(nu, kSmallestLocationDof));
+        const NoiseMoments& s = moments[nu];
+        const double mu = k * s.m1, var = s.m2 * (k * k + 2 * k) - mu * mu;
+        const double y = t.statistic - (mean - mu);  // the rest at its (truncated) mean
         if (!(y > 0))
             continue;  // both tails are 1
         // G = gamma of shape a = mu^2 / var and mean mu: P(G > y) = P(chi^2(2a) / 2a > y / mu).
