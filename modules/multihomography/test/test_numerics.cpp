@@ -106,6 +106,113 @@ TEST(MultiHomography_Numerics, dlt_residual_jacobian_matches_finite_differences)
     }
 }
 
+// A plane of cleanScene(seed) with Gaussian noise of `sigma` pixels in both views.
+PlanePoints noisyPlane(const CleanScene& sc, int plane, double sigma, std::mt19937& rng)
+{
+    std::normal_distribution<double> g(0, sigma);
+    PlanePoints p = sc.planes[plane];
+    for (int j = 0; j < p.size(); j++)
+    {
+        p.src(0, j) += sc.frame.s() * g(rng);
+        p.src(1, j) += sc.frame.s() * g(rng);
+        p.dst(0, j) += sc.frame.sp() * g(rng);
+        p.dst(1, j) += sc.frame.sp() * g(rng);
+    }
+    return p;
+}
+
+// sampsonGradient against central differences of sampsonSum, at noisy planes' DLTs and at
+// random homographies near them; and orthogonal to h (the error does not see the scale).
+TEST(MultiHomography_Numerics, sampson_gradient_matches_finite_differences)
+{
+    std::mt19937 rng(5);
+    std::normal_distribution<double> g;
+    for (int trial = 0; trial < 12; trial++)
+    {
+        const CleanScene sc = cleanScene(trial);
+        const PlanePoints p = noisyPlane(sc, trial % 3, 2.0, rng);
+        const double s = sc.frame.s(), sp = sc.frame.sp();
+        Vector9d h = estimateDlt(p).h;
+        if (trial % 2)
+            for (int k = 0; k < 9; k++)
+                h[k] += 0.01 * g(rng);
+        Vector9d grad;
+        sampsonGradient(p, h, s, sp, grad);
+        Vector9d fd;
+        const double step = 1e-6;
+        for (int k = 0; k < 9; k++)
+        {
+            Vector9d hp = h, hm = h;
+            hp[k] += step;
+            hm[k] -= step;
+            fd[k] = (sampsonSum(p, unvecRowMajor(hp), s, sp) -
+                     sampsonSum(p, unvecRowMajor(hm), s, sp)) / (2 * step);
+        }
+        EXPECT_LT((grad - fd).norm(), 1e-6 * fd.norm()) << "trial " << trial;
+        EXPECT_LT(std::abs(grad.dot(h)), 1e-8 * grad.norm() * h.norm()) << "trial " << trial;
+    }
+}
+
+// sampsonRefinedHomography ends at a minimum of the Sampson error: its gradient along the
+// sphere is ~0, no small perturbation lowers the error, and it is below the fixed point of the
+// reweighted DLT (h the least eigenvector of sampsonInformation at h, iterated here), which is
+// not the minimum. The noise (5 px on a plane of a few hundred) makes the difference visible.
+TEST(MultiHomography_Numerics, sampson_refinement_reaches_the_minimum)
+{
+    std::mt19937 rng(9);
+    std::normal_distribution<double> g;
+    std::vector<double> gaps;
+    const int trials = 12;
+    for (int trial = 0; trial < trials; trial++)
+    {
+        const CleanScene sc = cleanScene(100 + trial);
+        const PlanePoints p = noisyPlane(sc, trial % 3, 5.0, rng);
+        const double s = sc.frame.s(), sp = sc.frame.sp();
+        const Vector9d h0 = estimateDlt(p).h;
+        double sampson = 0;
+        const Vector9d h = sampsonRefinedHomography(p, h0, s, sp, sampson);
+        EXPECT_NEAR(sampson, sampsonSum(p, unvecRowMajor(h), s, sp), 1e-12 * sampson);
+        // What a Gauss-Newton step would still gain (its decrement g^T (2N)^+ g / 2): far below
+        // what the noise level or the model test could see (1e-4 sigma^2; the iteration stops
+        // when a step gains less than 1e-8 of the error, about 1e-6 sigma^2 here).
+        Vector9d grad;
+        sampsonGradient(p, h, s, sp, grad);
+        const Matrix9d N = sampsonInformation(p, h, s, sp);
+        const double decrement =
+            0.5 * grad.dot((2 * N + N.trace() * h * h.transpose()).ldlt().solve(grad));
+        EXPECT_LT(decrement, 1e-4 * 25.0) << "trial " << trial;
+        for (int k = 0; k < 20; k++)
+        {
+            Vector9d d;
+            for (int c = 0; c < 9; c++)
+                d[c] = g(rng);
+            const Vector9d near = (h + 1e-4 * d.normalized()).normalized();
+            EXPECT_GE(sampsonSum(p, unvecRowMajor(near), s, sp), sampson * (1 - 1e-12));
+        }
+        // The reweighted DLT while it lowers the error (the module's method before stop 37).
+        Vector9d fixed = h0;
+        double atFixed = sampsonSum(p, unvecRowMajor(fixed), s, sp);
+        for (int it = 0; it < 200; it++)
+        {
+            const Eigen::SelfAdjointEigenSolver<Matrix9d> eig(
+                sampsonInformation(p, fixed, s, sp));
+            const Vector9d least = eig.eigenvectors().col(0);
+            const double cost = sampsonSum(p, unvecRowMajor(least), s, sp);
+            if (!(cost < atFixed))
+                break;
+            fixed = least;
+            atFixed = cost;
+        }
+        EXPECT_LE(sampson, atFixed * (1 + 1e-12)) << "trial " << trial;
+        gaps.push_back((atFixed - sampson) / 25.0);
+    }
+    // What the reweighting leaves above the minimum, in units of sigma^2 (5 px).
+    std::sort(gaps.begin(), gaps.end());
+    std::printf("reweighted DLT above the Sampson minimum: median %.3f sigma^2, max %.3f\n",
+                gaps[trials / 2], gaps.back());
+    EXPECT_GT(gaps[trials / 2], 0.0);
+}
+
 // The transfer step's linearization of (18) against finite differences of the residuals
 // (SymmetricTransferCost), on noisy planes of the generator's scenes about a perturbed truth:
 // the information J^T J, the Gauss-Newton target h - (J^T J)^+ J^T r, and J h = 0.
@@ -326,20 +433,11 @@ TEST(MultiHomography_Numerics, dlt_covariance_matches_monte_carlo)
     const Eigen::MatrixXd C = nullVectorCovariance(clean, Eigen::MatrixXd::Identity(9, 9), r0.null,
                                                    sigma, sc.frame.s(), sc.frame.sp());
     std::mt19937 rng(11);
-    std::normal_distribution<double> g(0, sigma);
     Matrix9d mc = Matrix9d::Zero();
     const int trials = 20000;
     for (int k = 0; k < trials; k++)
     {
-        PlanePoints p = clean;
-        for (int j = 0; j < p.size(); j++)
-        {
-            p.src(0, j) += sc.frame.s() * g(rng);
-            p.src(1, j) += sc.frame.s() * g(rng);
-            p.dst(0, j) += sc.frame.sp() * g(rng);
-            p.dst(1, j) += sc.frame.sp() * g(rng);
-        }
-        Vector9d h = estimateDlt(p).h;
+        Vector9d h = estimateDlt(noisyPlane(sc, 0, sigma, rng)).h;
         if (h.dot(r0.h) < 0)
             h = -h;
         mc += (h - r0.h) * (h - r0.h).transpose() / trials;

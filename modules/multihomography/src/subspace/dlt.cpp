@@ -94,33 +94,6 @@ NullVector leastRightSingularVectorFixed(const Eigen::MatrixXd& B)
     return nullVectorFrom(svd.singularValues(), svd.matrixV(), svd.singularValues().size(), K);
 }
 
-// The least eigenvector of the positive semidefinite N by inverse iteration from x, a unit
-// vector near it: each iteration shrinks the other components by lambda_1 / lambda_2 at least,
-// and the DLT's reweighted normal matrices have a well separated least eigenvalue. The
-// eigen-decomposition (five times the cost) decides when N is singular to working precision or
-// the iteration has not settled to 1e-10 after kIterations.
-Vector9d leastEigenvectorNear(const Matrix9d& N, const Vector9d& x)
-{
-    const int kIterations = 6;
-    const Eigen::LLT<Matrix9d> llt(N);
-    const Vector9d pivots = llt.matrixLLT().diagonal().cwiseAbs2();
-    if (llt.info() == Eigen::Success && pivots.minCoeff() > 1e-14 * pivots.maxCoeff())
-    {
-        Vector9d y = x;
-        for (int k = 0; k < kIterations; k++)
-        {
-            Vector9d next = llt.solve(y).normalized();
-            if (next.dot(y) < 0)
-                next = -next;
-            const bool settled = (next - y).norm() < 1e-10;
-            y = next;
-            if (settled && y.allFinite())
-                return y;
-        }
-    }
-    return Eigen::SelfAdjointEigenSolver<Matrix9d>(N).eigenvectors().col(0);
-}
-
 // sum_j A_j^T W(C_j) A_j over the plane's correspondences (the two rows of (11)), with
 // C_j = G_j Pi^0_j G_j^T at H the covariance of A_j h per unit pixel noise.
 template <class Weight>
@@ -138,6 +111,46 @@ Matrix9d weightedRowSum(const PlanePoints& plane, const Eigen::Matrix3d& H, doub
         sum.noalias() += A.transpose().lazyProduct(W.lazyProduct(A));
     }
     return sum;
+}
+
+// The Gauss-Newton matrix N of the plane's Sampson error S(h) = sum_j e_j^T C_j^-1 e_j (as in
+// sampsonInformation) and its exact gradient, in one pass. With e_j = A_j h, C_j = G_j Pi G_j^T,
+// eta_j = C_j^-1 e_j and w_j = Pi G_j^T eta_j (the first-order correction of the four
+// coordinates), and since G_j is linear in h,
+//
+//   grad S = 2 sum_j (A_j - dA_j[w_j])^T eta_j,
+//
+// dA_j[w] the derivative of A_j along w in (x1, x2, x1', x2'). The second term, how the weights
+// move with h, is what the reweighted DLT (h the least eigenvector of N) leaves out: its fixed
+// point is not the minimum.
+void sampsonLinearization(const PlanePoints& plane, const Vector9d& h, double s, double sp,
+                          Matrix9d& N, Vector9d& gradient)
+{
+    const Eigen::Vector4d pi(s * s, s * s, sp * sp, sp * sp);
+    const Eigen::Matrix3d H = unvecRowMajor(h);
+    N.setZero();
+    gradient.setZero();
+    for (int j = 0; j < plane.size(); j++)
+    {
+        const Eigen::Vector2d x = plane.src.col(j), xp = plane.dst.col(j);
+        const Eigen::Matrix<double, 2, 9> A = dltRows(x, xp);
+        const Eigen::Matrix<double, 2, 4> G = dltResidualJacobian(H, x, xp);
+        const Eigen::Matrix2d C = G * pi.asDiagonal() * G.transpose();
+        if (!(C.determinant() > 0))
+            continue;
+        const Eigen::Matrix2d Ci = C.inverse();
+        const Eigen::Vector2d eta = Ci * (A * h);
+        const Eigen::Vector4d w = pi.asDiagonal() * (G.transpose() * eta);
+        // dA[w]: dltRows with X -> (w1, w2, 0), plus the terms of x1' and x2' (w3, w4).
+        const Eigen::RowVector3d X(x.x(), x.y(), 1.0), dX(w[0], w[1], 0.0);
+        Eigen::Matrix<double, 2, 9> dA = Eigen::Matrix<double, 2, 9>::Zero();
+        dA.block<1, 3>(0, 3) = -dX;
+        dA.block<1, 3>(0, 6) = xp.y() * dX + w[3] * X;
+        dA.block<1, 3>(1, 0) = dX;
+        dA.block<1, 3>(1, 6) = -xp.x() * dX - w[2] * X;
+        N.noalias() += A.transpose().lazyProduct(Ci.lazyProduct(A));
+        gradient.noalias() += 2.0 * (A - dA).transpose() * eta;
+    }
 }
 
 } // namespace
@@ -192,6 +205,13 @@ Matrix9d sampsonInformation(const PlanePoints& plane, const Vector9d& h, double 
     });
 }
 
+void sampsonGradient(const PlanePoints& plane, const Vector9d& h, double s, double sp,
+                     Vector9d& gradient)
+{
+    Matrix9d N;
+    sampsonLinearization(plane, h, s, sp, N, gradient);
+}
+
 Vector9d sampsonRefinedHomography(const PlanePoints& plane, const Vector9d& h0, double s,
                                   double sp, double& sampson, int iterations)
 {
@@ -199,13 +219,31 @@ Vector9d sampsonRefinedHomography(const PlanePoints& plane, const Vector9d& h0, 
     sampson = sampsonSum(plane, unvecRowMajor(h), s, sp);
     for (int it = 0; it < iterations; it++)
     {
-        const Matrix9d N = sampsonInformation(plane, h, s, sp);
-        const Vector9d next = leastEigenvectorNear(N, h);
-        const double cost = sampsonSum(plane, unvecRowMajor(next), s, sp);
-        if (!(cost < sampson))
+        // Gauss-Newton on the unit sphere: 2N approximates the Hessian (exact up to the terms
+        // of the weights' curvature), the trace times h h^T pins the scale; the gradient is
+        // orthogonal to h (S is homogeneous of degree 0). Linear convergence, by a factor of
+        // about 0.01-0.1 per step on ordinary planes: 3 steps from the DLT.
+        Matrix9d N;
+        Vector9d g;
+        sampsonLinearization(plane, h, s, sp, N, g);
+        const Matrix9d hessian = 2.0 * N + 2.0 * N.trace() * h * h.transpose();
+        const Vector9d step = -hessian.ldlt().solve(g);
+        if (!step.allFinite())
+            break;
+        // Halve the step while the error does not go down (far from the minimum only).
+        Vector9d next;
+        double cost = sampson;
+        bool lower = false;
+        for (double f = 1.0; f > 0.05 && !lower; f *= 0.5)
+        {
+            next = (h + f * step).normalized();
+            cost = sampsonSum(plane, unvecRowMajor(next), s, sp);
+            lower = cost < sampson;
+        }
+        if (!lower)
             break;
         // The minimum only sets noise levels and consistencies: 1e-8 of it is far below their
-        // sampling error (and each further iteration gains ever less: the convergence is linear).
+        // sampling error.
         const bool done = sampson - cost < 1e-8 * sampson;
         h = next;
         sampson = cost;

@@ -70,12 +70,19 @@ information of the plane's points about h when both views carry i.i.d. noise of 
 pixels. A correspondence whose \f$G_j \Pi^0_j G_j^T\f$ is singular adds nothing. */
 Matrix9d sampsonInformation(const PlanePoints& plane, const Vector9d& h, double s, double sp);
 
-/** The homography minimizing the Sampson error of the plane (approximately: iteratively
-reweighted DLT, each iteration the least eigenvector of \f$\sum_j A_j^T C_j^{-1} A_j\f$ with
-\f$C_j = G_j \Pi^0_j G_j^T\f$ at the previous estimate, the two rows of (11)), starting at h.
-The algebraic DLT of a small or strongly perspective plane can be far from the Sampson
-minimum; the noise level and the consistency tests must be measured from the minimum. Returns
-the homography (unit norm) and, in `sampson`, its Sampson error. */
+/** The exact gradient of sampsonSum with respect to h (row-major, in the coordinates of
+`plane`). It is orthogonal to h, since the Sampson error does not change with the scale of h. */
+void sampsonGradient(const PlanePoints& plane, const Vector9d& h, double s, double sp,
+                     Vector9d& gradient);
+
+/** The homography minimizing the Sampson error of the plane, by up to `iterations` Gauss-Newton
+steps on the unit sphere from h: the exact gradient (sampsonGradient) and 2 sampsonInformation for
+the Hessian, each step halved while the error does not decrease, stopped when it decreases by less
+than 1e-8 of itself. The algebraic DLT of a small or strongly perspective plane can be far from
+the Sampson minimum; the noise level and the consistency tests must be measured from the
+minimum. (The reweighted DLT, h the least eigenvector of sampsonInformation at the previous h,
+stops at a fixed point that is not the minimum.) Returns the homography (unit norm) and, in
+`sampson`, its Sampson error. */
 Vector9d sampsonRefinedHomography(const PlanePoints& plane, const Vector9d& h, double s,
                                   double sp, double& sampson, int iterations = 10);
 
