@@ -21,7 +21,7 @@ std::vector<int> nearestNeighbours(const Eigen::Matrix2Xd& x, int k);
 PlanePoints selectMatches(const PlanePoints& all, const std::vector<int>& idx);
 
 //! The homography (pixels, x' ~ H x) of the matches `idx` of `all`: the normalized DLT, exact
-//! for 4; for more, one reweighting step towards the Sampson minimum (sampsonRefinedHomography),
+//! for 4; for more, one Gauss-Newton step towards the Sampson minimum (sampsonRefinedHomography),
 //! which the algebraic DLT of a large, strongly perspective plane misses by enough to split it
 //! in two. Returns false when the points do not determine it.
 bool fitHomography(const PlanePoints& all, const std::vector<int>& idx, Eigen::Matrix3d& H);
