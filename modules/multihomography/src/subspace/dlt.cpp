@@ -94,11 +94,9 @@ NullVector leastRightSingularVectorFixed(const Eigen::MatrixXd& B)
     return nullVectorFrom(svd.singularValues(), svd.matrixV(), svd.singularValues().size(), K);
 }
 
-// sum_j A_j^T W(C_j) A_j over the plane's correspondences (the two rows of (11)), with
+// sum_j A_j^T C_j A_j over the plane's correspondences (the two rows of (11)), with
 // C_j = G_j Pi^0_j G_j^T at H the covariance of A_j h per unit pixel noise.
-template <class Weight>
-Matrix9d weightedRowSum(const PlanePoints& plane, const Eigen::Matrix3d& H, double s, double sp,
-                        Weight weight)
+Matrix9d rowCovarianceSum(const PlanePoints& plane, const Eigen::Matrix3d& H, double s, double sp)
 {
     const Eigen::Vector4d pi(s * s, s * s, sp * sp, sp * sp);
     Matrix9d sum = Matrix9d::Zero();
@@ -107,8 +105,8 @@ Matrix9d weightedRowSum(const PlanePoints& plane, const Eigen::Matrix3d& H, doub
         const Eigen::Matrix<double, 2, 9> A = dltRows(plane.src.col(j), plane.dst.col(j));
         const Eigen::Matrix<double, 2, 4> G =
             dltResidualJacobian(H, plane.src.col(j), plane.dst.col(j));
-        const Eigen::Matrix2d W = weight(Eigen::Matrix2d(G * pi.asDiagonal() * G.transpose()));
-        sum.noalias() += A.transpose().lazyProduct(W.lazyProduct(A));
+        const Eigen::Matrix2d C = G * pi.asDiagonal() * G.transpose();
+        sum.noalias() += A.transpose().lazyProduct(C.lazyProduct(A));
     }
     return sum;
 }
@@ -179,8 +177,7 @@ Eigen::MatrixXd nullVectorCovariance(const PlanePoints& plane, const Eigen::Matr
 {
     const Vector9d h = U * null.x;
     // sum_j B_j^T M_j B_j with B_j = A_j U: the sum over the 9 x 9 A_j^T M_j A_j, then U^T . U.
-    const Matrix9d middle9 = weightedRowSum(plane, unvecRowMajor(h), s, sp,
-                                            [](const Eigen::Matrix2d& C) { return C; });
+    const Matrix9d middle9 = rowCovarianceSum(plane, unvecRowMajor(h), s, sp);
     const Eigen::MatrixXd middle = U.transpose() * middle9 * U;
     return sigma * sigma * null.normalPinv * middle * null.normalPinv;
 }
@@ -200,9 +197,10 @@ double sampsonSum(const PlanePoints& plane, const Eigen::Matrix3d& H, double s, 
 
 Matrix9d sampsonInformation(const PlanePoints& plane, const Vector9d& h, double s, double sp)
 {
-    return weightedRowSum(plane, unvecRowMajor(h), s, sp, [](const Eigen::Matrix2d& C) {
-        return C.determinant() > 0 ? Eigen::Matrix2d(C.inverse()) : Eigen::Matrix2d::Zero();
-    });
+    Matrix9d N;
+    Vector9d gradient;
+    sampsonLinearization(plane, h, s, sp, N, gradient);
+    return N;
 }
 
 void sampsonGradient(const PlanePoints& plane, const Vector9d& h, double s, double sp,
