@@ -118,7 +118,7 @@ NoiseMoments noiseMoments(int nu, int m)
 
    G_i the gamma of k m1_i and its variance. In the bulk both tails are near 1 and p is the F's.
    Against draws of this very model (model_test_p_value_matches_monte_carlo) p rejects
-   0.09-0.14 % at 0.001 and 0.9-1.6 % at 0.01 for 2 to 100 planes with nu 2 and 4 among them.
+   0.09-0.14 % at 0.001 and 0.9-1.6 % at 0.01 for 2 to 100 planes with nu 2, 3 or 4 among them.
    The fits' T is lighter-tailed than the model: a plane whose sigma_i came out low weighs more in
    the joint fit, which then bends towards it (5 planes of 6 points: c_i / s_i averages 4.8 on the
    half of the planes with the larger sigma_i, 1.9 on the 1 % with the smallest, k = 3.6), so the
@@ -150,17 +150,25 @@ ModelTest testModel(const RefineHomographiesParams& params,
         t.statistic += c;
     t.dof = 5 * m - (calibrated ? 5 : 7);
     const double d = t.dof, k = d / m;
-    // Planes of equal nu share their moments and tail.
-    std::map<int, int> planesOfDof;
-    for (int nu : dof)
-        planesOfDof[nu]++;
-    double mean = 0, variance = 0;
-    std::map<int, NoiseMoments> moments;
-    for (const std::pair<const int, int>& g : planesOfDof)
+    // Planes of equal nu share their moments and tail: per distinct nu (ascending), the count
+    // and the mean and variance of one term k F(k, nu) as the F takes it.
+    struct Term
     {
-        const NoiseMoments s = moments[g.first] = noiseMoments(g.first, m);
-        mean += g.second * k * s.m1;
-        variance += g.second * (s.m2 * (k * k + 2 * k) - s.m1 * s.m1 * k * k);
+        int count;
+        double mean, variance;
+    };
+    std::map<int, Term> terms;
+    for (int nu : dof)
+        terms[nu].count++;
+    double mean = 0, variance = 0;
+    for (std::pair<const int, Term>& g : terms)
+    {
+        const NoiseMoments s = noiseMoments(g.first, m);
+        Term& term = g.second;
+        term.mean = k * s.m1;
+        term.variance = s.m2 * (k * k + 2 * k) - term.mean * term.mean;
+        mean += term.count * term.mean;
+        variance += term.count * term.variance;
     }
     // With x = d Var / E^2 - 2 (0 for chi^2(d)), e = 4 + (2d + 4) / x.
     const double excess = d * variance / (mean * mean) - 2;
@@ -168,20 +176,20 @@ ModelTest testModel(const RefineHomographiesParams& params,
                                 : std::numeric_limits<double>::infinity();
     double p = fisherUpperTail(t.statistic / (mean * (1 - 2 / e)), d, e);
     const double inf = std::numeric_limits<double>::infinity();
-    for (const std::pair<const int, int>& g : planesOfDof)
+    for (const std::pair<const int, Term>& g : terms)
     {
         const int nu = g.first;
         if (nu >= kSmallestNoiseDof)
             break;  // ascending: the F's moments hold the rest
-        const NoiseMoments& s = moments[nu];
-        const double mu = k * s.m1, var = s.m2 * (k * k + 2 * k) - mu * mu;
-        const double y = t.statistic - (mean - mu);  // the rest at its (truncated) mean
+        const Term& term = g.second;
+        const double y = t.statistic - (mean - term.mean);  // the rest at its (truncated) mean
         if (!(y > 0))
             continue;  // both tails are 1
         // G = gamma of shape a = mu^2 / var and mean mu: P(G > y) = P(chi^2(2a) / 2a > y / mu).
         const double heavy = fisherUpperTail(y / k, k, nu);
-        const double light = fisherUpperTail(y / mu, 2 * mu * mu / var, inf);
-        p += g.second * std::max(0.0, heavy - light);
+        const double light =
+            fisherUpperTail(y / term.mean, 2 * term.mean * term.mean / term.variance, inf);
+        p += term.count * std::max(0.0, heavy - light);
     }
     t.pValue = std::min(p, 1.0);
     t.rejected = t.pValue < params.modelSignificance;
