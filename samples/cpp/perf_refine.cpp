@@ -13,7 +13,10 @@
 //   (3) BUNDLE from SUBSPACE needing fewer iterations than BUNDLE from DLT.
 // Times are of the overload without a report (what a caller who only wants the homographies
 // pays; the report adds the covariances); iterations and status come from one more, untimed call
-// with the report. Prints figures only; asserts nothing (speed is not tested). A variant that
+// with the report. The tables' times are of each variant's first call on a scene ("cold": the
+// variants take turns, so the caches and branch predictors hold another variant's code, as in a
+// program that calls refineHomographies once per image pair); target (1) also gives the "warm"
+// time, the median of kWarmCalls more calls on the same scene right after it. Prints figures only; asserts nothing (speed is not tested). A variant that
 // raises cv::Exception (e.g. a method not implemented yet) is shown as n/a. It lives with the
 // samples, not in modules/multihomography/perf/, which OpenCV's build would compile as a ts perf
 // test.
@@ -48,6 +51,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numeric>
 #include <random>
 #include <sstream>
 #include <string>
@@ -104,38 +108,6 @@ const Variant kVariants[] = {
 };
 enum { V_FINDH, V_DLT, V_SUBSPACE, V_BA_DLT, V_BA_SUB, V_ML, V_COUNT };
 
-struct Run
-{
-    double ms, its;
-    int status;
-};
-
-// Times one variant on one scene; lets the estimator's exceptions through.
-Run runVariant(const Variant& v, const Scene& sc)
-{
-    RefineHomographiesParams params;
-    if (v.method >= 0)
-    {
-        params.method = v.method;
-        params.refinementStart = v.start;
-    }
-    RefineHomographiesReport report;
-    std::vector<Mat> H;
-    const Clock::time_point t0 = Clock::now();
-    if (v.method < 0)
-        for (size_t k = 0; k < sc.src.size(); k++)
-            H.push_back(findHomography(sc.src[k], sc.dst[k], 0));
-    else
-        refineHomographies(sc.src, sc.dst, H, params);
-    const double ms = 1e3 * secondsSince(t0);
-    if (v.method >= 0)
-        refineHomographies(sc.src, sc.dst, H, report, params);
-    const double its = v.its == ITS_SOLVER       ? report.iterations
-                       : v.its == ITS_REFINEMENT ? report.refinementIterations
-                                                 : kNaN;
-    return {ms, its, v.method >= 0 ? report.status : 0};
-}
-
 double median(std::vector<double> v)
 {
     if (v.empty())
@@ -147,12 +119,60 @@ double median(std::vector<double> v)
     return 0.5 * (v[m] + *std::max_element(v.begin(), v.begin() + m));
 }
 
+// Calls after the cold one whose median is the warm time; not counted in a cell's budget.
+const int kWarmCalls = 3;
+
+struct Run
+{
+    double ms, its;
+    int status;
+    double warmMs;       // median of the warm calls
+    double warmSeconds;  // their total
+};
+
+// Times one variant on one scene; lets the estimator's exceptions through.
+Run runVariant(const Variant& v, const Scene& sc, int warmCalls = 0)
+{
+    RefineHomographiesParams params;
+    if (v.method >= 0)
+    {
+        params.method = v.method;
+        params.refinementStart = v.start;
+    }
+    RefineHomographiesReport report;
+    std::vector<Mat> H;
+    auto timedCall = [&]() {
+        const Clock::time_point t0 = Clock::now();
+        if (v.method < 0)
+        {
+            H.clear();
+            for (size_t k = 0; k < sc.src.size(); k++)
+                H.push_back(findHomography(sc.src[k], sc.dst[k], 0));
+        }
+        else
+            refineHomographies(sc.src, sc.dst, H, params);
+        return 1e3 * secondsSince(t0);
+    };
+    const double ms = timedCall();
+    std::vector<double> warm;
+    for (int k = 0; k < warmCalls; k++)
+        warm.push_back(timedCall());
+    if (v.method >= 0)
+        refineHomographies(sc.src, sc.dst, H, report, params);
+    const double its = v.its == ITS_SOLVER       ? report.iterations
+                       : v.its == ITS_REFINEMENT ? report.refinementIterations
+                                                 : kNaN;
+    return {ms, its, v.method >= 0 ? report.status : 0, median(warm),
+            1e-3 * std::accumulate(warm.begin(), warm.end(), 0.0)};
+}
+
 struct Series
 {
-    std::vector<double> ms, its;
+    std::vector<double> ms, warm, its;  // cold and warm times per scene
     int failures = 0;
     std::string error;  // the first one
     double ms50() const { return median(ms); }
+    double warm50() const { return median(warm); }
     double its50() const { return median(its); }
 };
 
@@ -176,9 +196,10 @@ Cell measureCell(int n, int points, const Options& o)
     c.n = n;
     c.points = points;
     const Clock::time_point t0 = Clock::now();
+    double warmSpent = 0;
     for (int r = 0; r < o.repeats; r++)
     {
-        const double used = secondsSince(t0);
+        const double used = secondsSince(t0) - warmSpent;
         if ((r >= 3 && used >= o.budget) || (r >= 1 && used >= 3 * o.budget))
             break;
         const Scene sc = makeScene(n, points, r);
@@ -187,8 +208,10 @@ Cell measureCell(int n, int points, const Options& o)
             Series& s = c.s[k];
             try
             {
-                const Run run = runVariant(kVariants[k], sc);
+                const Run run = runVariant(kVariants[k], sc, kWarmCalls);
+                warmSpent += run.warmSeconds;
                 s.ms.push_back(run.ms);
+                s.warm.push_back(run.warmMs);
                 if (!std::isnan(run.its))
                     s.its.push_back(run.its);
                 if (k == V_SUBSPACE && run.status != REFINE_HOMOGRAPHIES_OK)
@@ -290,8 +313,13 @@ void printTargets(const std::vector<Cell>& cells, const Options& o)
     if (std::isnan(speedup))
         std::printf("not measured\n");
     else
-        std::printf("%.3f ms / %.3f ms = %.1fx: %s\n", c3->s[V_BA_DLT].ms50(),
-                    c3->s[V_SUBSPACE].ms50(), speedup, verdict(speedup >= 10));
+    {
+        const double warm = c3->s[V_BA_DLT].warm50() / c3->s[V_SUBSPACE].warm50();
+        std::printf("cold %.3f ms / %.3f ms = %.1fx, warm %.3f ms / %.3f ms = %.1fx: %s\n",
+                    c3->s[V_BA_DLT].ms50(), c3->s[V_SUBSPACE].ms50(), speedup,
+                    c3->s[V_BA_DLT].warm50(), c3->s[V_SUBSPACE].warm50(), warm,
+                    verdict(speedup >= 10 && warm >= 10));
+    }
     // (2) log-log slope of the median SUBSPACE time between consecutive n
     const double maxSlope = 1.15;
     std::printf("(2) SUBSPACE time at most linear in n (every log-log slope between consecutive "

@@ -8,7 +8,7 @@
 #include "precomp.hpp"
 #include "estimate.hpp"
 #include "input_validation.hpp"
-#include "subspace/degeneracy.hpp"
+#include "distributions.hpp"
 
 namespace cv { namespace multihomography { namespace detail {
 

@@ -23,6 +23,7 @@
 #include "refinement/cost_transfer_general.hpp"
 #include "refinement/refinement_estimator.hpp"
 #include "discovery/plane_proposals.hpp"
+#include "distributions.hpp"
 #include "estimate.hpp"
 #include "../perf/perf_scene.hpp"  // makeScene, the benchmark's scenes
 
@@ -667,6 +668,34 @@ TEST(MultiHomography_Numerics, chi_square_quantile_matches_tables)
         const double p = fisherUpperTail(q / r.dof, r.dof, 1e9);
         EXPECT_LT(std::abs(p - r.p) / r.p, 0.15) << r.dof << " " << r.p;
         EXPECT_NEAR(r.p, fisherUpperTail(r.x / r.dof, r.dof, 1e9), 2e-3 * r.p) << r.dof;
+    }
+}
+
+// E1 on both sides of its switch from the series to the continued fraction (x = 1): against
+// tabulated values (Abramowitz & Stegun, Table 5.1; SciPy's exp1 for 5 and 10) and against
+// the integral itself by Simpson's rule on t = x + s^2 / (1 - s) (s in [0, 1)).
+TEST(MultiHomography_Numerics, exponential_integral_matches_tables_and_quadrature)
+{
+    struct Row { double x, e1; };
+    const Row rows[] = {{0.1, 1.8229239584193906}, {0.5, 0.55977359477616081},
+                        {1.0, 0.21938393439552029}, {2.0, 0.048900510708061020},
+                        {5.0, 1.1482955912753257e-3}, {10.0, 4.1569689296853243e-6}};
+    for (const Row& r : rows)
+        EXPECT_NEAR(r.e1, exponentialIntegral(r.x), 1e-13 * r.e1) << r.x;
+    for (double x : {1e-3, 0.02, 0.3, 0.999, 1.001, 1.7, 3.0, 7.5, 20.0, 45.0})
+    {
+        const int m = 20000;  // even
+        double sum = 0;
+        for (int k = 0; k <= m; k++)
+        {
+            const double s = (double)k / (m + 1), t = x + s * s / (1 - s);
+            const double dt = (2 * s - s * s) / ((1 - s) * (1 - s));
+            const double w = (k == 0 || k == m) ? 1 : (k % 2 ? 4 : 2);
+            sum += w * std::exp(-t) / t * dt;
+        }
+        // The tail beyond s = m / (m + 1) (t > x + m) is below e^-(x + m).
+        const double quadrature = sum / (3.0 * (m + 1));
+        EXPECT_NEAR(quadrature, exponentialIntegral(x), 1e-8 * quadrature) << x;
     }
 }
 

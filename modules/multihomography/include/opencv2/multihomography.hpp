@@ -270,7 +270,7 @@ struct CV_EXPORTS_W_SIMPLE RefineHomographiesReport
     CV_PROP_RW double objectiveFromEpipole;
     CV_PROP_RW double objectiveFromInitial;
     //! Per-plane noise estimate \f$\hat\sigma_i\f$ (pixels): the square root of the plane's
-    //! minimal Sampson error (its DLT refined by iteratively reweighted DLT) over \f$2 p_i - 8\f$
+    //! minimal Sampson error (Gauss-Newton steps from its DLT) over \f$2 p_i - 8\f$
     //! degrees of freedom; planes with exactly 4 points get the pooled estimate of the others.
     CV_PROP_RW std::vector<double> sigmas;
     //! Per-plane 9x9 CV_64F first-order covariance of the returned homography (row-major

@@ -7,7 +7,7 @@
 
 #include "precomp.hpp"
 #include "refinement/refinement_estimator.hpp"
-#include "subspace/degeneracy.hpp"
+#include "distributions.hpp"
 
 #include <limits>
 #include <map>
@@ -19,39 +19,6 @@ namespace {
 // Noise degrees of freedom below which the variance of 1 / sigma_i^2 is infinite (planes of 5
 // or 6 points): such planes enter the F with truncated moments, and add their heavy tail.
 const int kSmallestNoiseDof = 5;
-
-// The exponential integral E1(x) = int_x^inf e^-t / t dt: its series for x <= 1, else its
-// continued fraction (modified Lentz).
-double exponentialIntegral(double x)
-{
-    CV_Assert(x > 0);
-    if (x <= 1)
-    {
-        double sum = 0, term = 1;
-        for (int j = 1; j < 100; j++)
-        {
-            term *= -x / j;
-            sum -= term / j;
-            if (std::abs(term) < 1e-17 * std::abs(sum))
-                break;
-        }
-        return -0.57721566490153286 - std::log(x) + sum;
-    }
-    const double tiny = 1e-300;
-    double b = x + 1, c = 1 / tiny, d = 1 / b, h = d;
-    for (int j = 1; j < 1000; j++)
-    {
-        const double an = -(double)j * j;
-        b += 2;
-        d = 1 / (an * d + b);
-        c = b + an / c;
-        const double delta = c * d;
-        h *= delta;
-        if (std::abs(delta - 1) < 1e-16)
-            break;
-    }
-    return h * std::exp(-x);
-}
 
 // The moments of s = nu / Y, Y ~ chi^2(nu), that the F takes for a plane among m: E[s], E[s^2];
 // for nu <= 4 (where E[s^2] is infinite) truncated, E[s^j; s <= tau] with P(s > tau) = 1 / m,

@@ -8,7 +8,7 @@
 #include "precomp.hpp"
 #include "refinement/refinement_estimator.hpp"
 #include "refinement/bundle_adjustment.hpp"
-#include "subspace/degeneracy.hpp"
+#include "distributions.hpp"
 #include "subspace/subspace_dlt.hpp"
 #include "subspace/subspace_estimator.hpp"
 #include "subspace/translation.hpp"

@@ -2,33 +2,15 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
-// Chi-square quantiles, the F tail, and the single-homography test of step 3 (doc/method.md).
+// The single-homography test of step 3 (doc/method.md).
 
 #ifndef OPENCV_MULTIHOMOGRAPHY_DEGENERACY_HPP
 #define OPENCV_MULTIHOMOGRAPHY_DEGENERACY_HPP
 
+#include "distributions.hpp"
 #include "subspace/dlt.hpp"
 
 namespace cv { namespace multihomography { namespace detail {
-
-//! Upper quantile of the chi-square distribution (Wilson-Hilferty approximation), z the
-//! standard normal quantile (3.09 for 0.999).
-double chiSquareQuantile(double dof, double z);
-
-//! The standard normal's 0.999 quantile: the level of both single-homography tests and of
-//! SUBSPACE's per-plane consistency check.
-const double kTestLevelZ = 3.09;
-
-//! The standard normal's 0.9 quantile: an objective above this quantile of its distribution at
-//! the global minimum is improbable there, and more starts are tried (SUBSPACE's spread starts,
-//! the DLT's starts of BUNDLE and ML).
-const double kImprobableQuantileZ = 1.2816;
-
-//! Upper tail probability P(X > x) of the F distribution with d1, d2 > 0 degrees of freedom:
-//! the regularized incomplete beta function \f$I_{d_2/(d_2 + d_1 x)}(d_2/2, d_1/2)\f$ by its
-//! continued fraction (tested against closed forms and tables). d2 is capped at 1e8 (infinity
-//! allowed), where the tail is that of \f$\chi^2_{d_1}/d_1\f$ within about 1e-5 relative.
-double fisherUpperTail(double x, double d1, double d2);
 
 /** Whether all planes are explained by one homography within the noise (pure rotation, or one
 physical plane): likelihood-ratio tests on the Sampson errors. With \f$S_{1,i}\f$ the Sampson
