@@ -209,7 +209,10 @@ TEST(MultiHomography_Degenerate, plane_through_a_camera_centre)
         EXPECT_EQ(0, s.threw[m]) << kNames[m];
     for (int m : kMethods)
         EXPECT_GE(s.flagged[m][9], 8) << kNames[m];  // PLANE_UNDETERMINED
-    EXPECT_GE(s.flagged[REFINE_HOMOGRAPHIES_SUBSPACE][5], 8);  // INCONSISTENT_PLANE
+    // INCONSISTENT_PLANE: 8 of 10 until stop 38; since (8) weighs each plane as in its own
+    // frame, the subspace fits the line-image plane in one more scene (SUBSPACE's mean error
+    // 261 -> 236, BUNDLE's 14.6 -> 5.5). PLANE_UNDETERMINED above still flags it in every run.
+    EXPECT_GE(s.flagged[REFINE_HOMOGRAPHIES_SUBSPACE][5], 7);
     EXPECT_LE(s.flagged[REFINE_HOMOGRAPHIES_BUNDLE][7], 1);    // MODEL_REJECTED
     EXPECT_LT(s.error[REFINE_HOMOGRAPHIES_BUNDLE], 0.2 * s.error[REFINE_HOMOGRAPHIES_DLT]);
 }
@@ -303,6 +306,37 @@ TEST(MultiHomography_Degenerate, concurrent_calls_match_serial_ones)
     for (int i = 0; i < threads; i++)
         for (int k = 0; k < rounds; k++)
             EXPECT_TRUE(sameOutcome(serial[i], parallel[i][k])) << i << " " << k;
+}
+
+// Four planes of 60 points and a small far one of 10 (a tenth of their width, off to the side,
+// like Merton College I's smallest plane) at 2 px: the small plane's DLT is poorly determined.
+// Its weight in (8) is made in its own frame and carried exactly to the joint frame; taken from
+// its covariance mapped there, it pinned the column's scale along a DLT that the frame change
+// had turned far from the truth, and the small plane dragged the subspace of all planes.
+TEST(MultiHomography_Degenerate, small_far_plane_does_not_drag_the_subspace)
+{
+    const Summary s = summarize("small far plane", 20, [](int seed) {
+        std::mt19937_64 rng(950 + seed);
+        const Matx33d K = randomK(rng), R = randomRotation(0.2, rng);
+        const Vec3d t(2, 0.3, 0.2);
+        const std::vector<PlaneSpec> big = {{tilted(0.8, rng), Vec3d(-1.5, -1, 9)},
+                                            {tilted(0.8, rng), Vec3d(1.5, -1, 10)},
+                                            {tilted(0.8, rng), Vec3d(-1.5, 1.5, 11)},
+                                            {tilted(0.8, rng), Vec3d(1.5, 1.5, 9)}};
+        SyntheticScene sc = buildScene(K, R, t, big, 60, 1.2, 1.5, rng);
+        const SyntheticScene small =
+            buildScene(K, R, t, {{tilted(0.8, rng), Vec3d(4, 3, 10)}}, 10, 0.4, 1.5, rng);
+        sc.srcPoints.push_back(small.srcPoints[0]);
+        sc.dstPoints.push_back(small.dstPoints[0]);
+        sc.cleanSrc.push_back(small.cleanSrc[0]);
+        sc.cleanDst.push_back(small.cleanDst[0]);
+        sc.homographies.push_back(small.homographies[0]);
+        return sc;
+    });
+    for (int m : kMethods)
+        EXPECT_EQ(0, s.threw[m]) << kNames[m];
+    EXPECT_LE(s.flagged[REFINE_HOMOGRAPHIES_SUBSPACE][5], 2);  // INCONSISTENT_PLANE
+    EXPECT_LT(s.error[REFINE_HOMOGRAPHIES_SUBSPACE], 1.03 * s.error[REFINE_HOMOGRAPHIES_BUNDLE]);
 }
 
 } // namespace opencv_test

@@ -37,13 +37,26 @@ JointProblem jointProblem(const std::vector<PlanePoints>& pixelPlanes,
     p.nl = sampsonNoiseLevels(dlts);
     p.h.resize(n);
     p.cov.resize(n);
+    p.weight.resize(n);
     for (int i = 0; i < n; i++)
     {
-        const HomographyEstimate e = inFrame(dltEstimate(dlts[i].points, dlts[i].dlt,
-                                                         dlts[i].frame, p.nl.weightSigma[i]),
-                                             dlts[i].frame, p.f);
+        const HomographyEstimate own =
+            dltEstimate(dlts[i].points, dlts[i].dlt, dlts[i].frame, p.nl.weightSigma[i]);
+        const HomographyEstimate e = inFrame(own, dlts[i].frame, p.f);
         p.h[i] = e.h;
         p.cov[i] = e.covariance;
+        // The weight of (8) is made where the plane's DLT is, then carried exactly: with
+        // h = K h_own / |K h_own|, the residual r of a column is K r_own / |K h_own|, so the
+        // weight is |K h_own|^2 K^-T W_own K^-1 and each plane's term is what it is in its own
+        // frame. The weight of the mapped covariance agrees with it across h but pins the
+        // column's scale along h instead of K^-T h_own. For a plane whose DLT is poorly
+        // determined the two differ wildly: a 10-point plane of Merton College I whose own-frame
+        // term at the truth is 8 had 17 000 in the joint frame (its DLT 80 degrees from the truth
+        // there), and dragged (8) 20 degrees off the true translation (doc/method.md, Step 6).
+        const Matrix9d K = frameChange(dlts[i].frame, p.f), Kinv = frameChange(p.f, dlts[i].frame);
+        const double scale = (K * own.h).norm();
+        const Matrix9d Wown = columnWeight(own.h, own.covariance).W;
+        p.weight[i].W = (scale * scale) * Kinv.transpose() * Wown * Kinv;
     }
     p.all = concatenatePlanes(p.planes);
     return p;
@@ -67,11 +80,12 @@ Eigen::Vector3d spreadDirection(int k)
 // Core problem (8) from every available initialization; the lower objective wins. `w` are the
 // column weights of (8); `cov` (from which they come) chooses the planes of M. `epipole` is
 // null when that initialization is not wanted or not available; it does not depend on the
-// weights, so the caller computes it once for all reweighting rounds. Status bits go to `status`.
+// weights, so the caller computes it once for all reweighting rounds. `previous` is the outcome
+// of the previous reweighting round (null in the first). Status bits go to `status`.
 CoreOutcome solveCore(const std::vector<Vector9d>& h, const std::vector<Matrix9d>& cov,
                       const std::vector<ColumnWeight>& w, const Eigen::Vector3d* epipole,
-                      const Eigen::Vector3d* initialT, const RefineHomographiesParams& params,
-                      int& status)
+                      const Eigen::Vector3d* initialT, const CoreOutcome* previous,
+                      const RefineHomographiesParams& params, int& status)
 {
     const int n = (int)h.size();
 
@@ -94,12 +108,12 @@ CoreOutcome solveCore(const std::vector<Vector9d>& h, const std::vector<Matrix9d
     const TermCriteria& c = params.criteria;
     const int maxIt = (c.type & TermCriteria::COUNT) ? c.maxCount : 10000;
     const double eps = (c.type & TermCriteria::EPS) ? c.epsilon : 0.0;
-    auto solveFrom = [&](const Eigen::Vector3d& t0) {
-        const CoreModel m0 = initialModel(h, t0);
+    auto solveFromModel = [&](const CoreModel& m0) {
         return params.solver == REFINE_HOMOGRAPHIES_SOLVER_ALTERNATION
                    ? solveCoreAlternation(h, w, m0, maxIt, eps)
                    : solveCoreLM(h, w, m0, maxIt, eps);
     };
+    auto solveFrom = [&](const Eigen::Vector3d& t0) { return solveFromModel(initialModel(h, t0)); };
     CoreOutcome out;
     CoreSolution best;
     best.objective = std::numeric_limits<double>::infinity();
@@ -117,6 +131,21 @@ CoreOutcome solveCore(const std::vector<Vector9d>& h, const std::vector<Matrix9d
         {
             best = sol;
             out.initialization = start.first;
+        }
+    }
+    // The previous round's minimum, under the new weights. The weights only went down, so (8)
+    // is no higher there than the previous objective: without this start a round could end in
+    // a far worse basin than the one it left (Merton College I, sigma = 1: the objective went
+    // from 346 to 3863 after one plane's covariance was inflated, and the translation 21 degrees
+    // off, in 13 of 100 trials). It keeps the label of the start it descends from.
+    if (previous)
+    {
+        const CoreSolution sol = solveFromModel(previous->model);
+        out.solutions.push_back(sol.model);
+        if (sol.objective < best.objective || !std::isfinite(best.objective))
+        {
+            best = sol;
+            out.initialization = previous->initialization;
         }
     }
     // Both starts can fall in the basin of a poor minimum (nearly lateral motion, where M and
@@ -284,12 +313,12 @@ SubspaceFit fitSubspace(const JointProblem& p, const std::vector<PlaneDlt>& dlts
     std::vector<ColumnWeight> w(n);
     std::vector<double> inflation(n, 1.0);
     for (int i = 0; i < n; i++)
-        w[i] = params.weighted ? columnWeight(p.h[i], cov[i]) : identityWeight();
+        w[i] = params.weighted ? p.weight[i] : identityWeight();
     for (int round = 0;; round++)
     {
         fit.core = solveCore(p.h, cov, w, haveEpipole ? &epipole : nullptr,
-                             initialHomographies.empty() ? nullptr : &initialT, params,
-                             fit.status);
+                             initialHomographies.empty() ? nullptr : &initialT,
+                             round > 0 ? &fit.core : nullptr, params, fit.status);
         constrainPlanes(fit, p, dlts);
         const double worst = *std::max_element(fit.consistency.begin(), fit.consistency.end());
         if (worst < kThreshold || round == kRounds)

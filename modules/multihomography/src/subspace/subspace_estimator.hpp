@@ -28,6 +28,7 @@ struct JointProblem : JointFrame
     NoiseLevels nl;             // sampsonNoiseLevels of the DLTs
     std::vector<Vector9d> h;    // in f, unit norm
     std::vector<Matrix9d> cov;
+    std::vector<ColumnWeight> weight;  // the column weights of (8), from each plane's own frame
 };
 JointProblem jointProblem(const std::vector<PlanePoints>& pixelPlanes,
                           const std::vector<PlaneDlt>& dlts);
