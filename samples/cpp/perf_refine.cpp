@@ -16,10 +16,10 @@
 // with the report. The tables' times are of each variant's first call on a scene ("cold": the
 // variants take turns, so the caches and branch predictors hold another variant's code, as in a
 // program that calls refineHomographies once per image pair); target (1) also gives the "warm"
-// time, the median of kWarmCalls more calls on the same scene right after it. Prints figures only; asserts nothing (speed is not tested). A variant that
-// raises cv::Exception (e.g. a method not implemented yet) is shown as n/a. It lives with the
-// samples, not in modules/multihomography/perf/, which OpenCV's build would compile as a ts perf
-// test.
+// time, the median of kWarmCalls more calls on the same scene right after it. Prints figures
+// only; asserts nothing (speed is not tested). A variant that raises cv::Exception (e.g. a
+// method not implemented yet) is shown as n/a. It lives with the samples, not in
+// modules/multihomography/perf/, which OpenCV's build would compile as a ts perf test.
 //
 // Usage: perf_refine [--repeats=51] [--budget=12] [--planes=3,5,10,30,100] [--points=20,100,1000]
 //                    [--quick] | --scale
