@@ -4,6 +4,8 @@ foreach(src ${MH_SAMPLE_SOURCES})
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE opencv_multihomography ${OpenCV_LIBS})
 endforeach()
-# perf_refine and model_test_level share their scenes with the module's perf tests.
-target_include_directories(perf_refine PRIVATE ${MH_MODULE_DIR}/perf)
-target_include_directories(model_test_level PRIVATE ${MH_MODULE_DIR}/perf)
+# perf_refine and model_test_level share their scenes with the module's perf tests,
+# accuracy_table its Merton College I scenes with the accuracy tests.
+foreach(name perf_refine model_test_level accuracy_table)
+    target_include_directories(${name} PRIVATE ${MH_MODULE_DIR}/perf)
+endforeach()

@@ -24,6 +24,8 @@
 #include <opencv2/core/utility.hpp>
 #include <opencv2/multihomography.hpp>
 
+#include "merton_scene.hpp"  // modules/multihomography/perf: purifiedMerton, noisyTrial
+
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
@@ -108,78 +110,20 @@ Protocol syntheticProtocol(int planes)
     return p;
 }
 
-// Sect. 5.1.2 on Merton College I (samples/data/merton1/merton1.yml): the measured corners of
-// each plane are triangulated with the true cameras, projected orthogonally onto the plane's
-// least-squares fit (the "purification"), and reprojected by both cameras. They then satisfy
-// the file's true homographies exactly (checked); every trial adds fresh Gaussian noise to both
-// views, sigma px, and r sigma on plane `noisy` (0-based).
+// Sect. 5.1.2 on Merton College I: purifiedMerton and noisyTrial (merton_scene.hpp), one plane
+// (`noisy`, 0-based) r times noisier.
 Protocol mertonProtocol(const String& file, int noisy)
 {
-    FileStorage fs(file, FileStorage::READ);
-    if (!fs.isOpened())
-        CV_Error(Error::StsError, "cannot read " + file);
-    Mat P1, P2;
-    fs["P1"] >> P1;
-    fs["P2"] >> P2;
-    const int n = (int)fs["numPlanes"];
-    if (P1.size() != Size(4, 3) || P2.size() != Size(4, 3) || n < 3 || noisy < 0 || noisy >= n)
-        CV_Error(Error::StsBadArg, file + ": expected P1, P2 (3x4), numPlanes >= 3 and "
-                 "--noisy-plane in 1..numPlanes");
-    multihomography::SyntheticScene clean;
-    for (int k = 1; k <= n; k++)
-    {
-        Mat src, dst, plane, H;
-        fs["src_" + std::to_string(k)] >> src;
-        fs["dst_" + std::to_string(k)] >> dst;
-        fs["plane_" + std::to_string(k)] >> plane;
-        fs["H_" + std::to_string(k)] >> H;
-        Mat X;
-        triangulatePoints(P1, P2, src.t(), dst.t(), X);
-        const Vec3d normal(plane.ptr<double>());
-        const double d = plane.at<double>(3);
-        Mat x1(src.rows, 2, CV_64F), x2(src.rows, 2, CV_64F);
-        for (int j = 0; j < src.rows; j++)
-        {
-            Vec3d Xj(X.at<double>(0, j), X.at<double>(1, j), X.at<double>(2, j));
-            Xj *= 1.0 / X.at<double>(3, j);
-            Xj -= (normal.dot(Xj) + d) * normal;
-            const Vec4d Xh(Xj[0], Xj[1], Xj[2], 1);
-            const Mat a = P1 * Mat(Xh), b = P2 * Mat(Xh);
-            x1.at<double>(j, 0) = a.at<double>(0) / a.at<double>(2);
-            x1.at<double>(j, 1) = a.at<double>(1) / a.at<double>(2);
-            x2.at<double>(j, 0) = b.at<double>(0) / b.at<double>(2);
-            x2.at<double>(j, 1) = b.at<double>(1) / b.at<double>(2);
-        }
-        Mat mapped;
-        perspectiveTransform(x1.reshape(2), mapped, H);
-        const double off = norm(mapped.reshape(1), x2, NORM_INF);
-        if (!(off < 1e-6))
-            CV_Error(Error::StsError, cv::format("%s: the purified points of plane %d are %g px "
-                                                 "off its true homography", file.c_str(), k, off));
-        clean.cleanSrc.push_back(x1);
-        clean.cleanDst.push_back(x2);
-        clean.homographies.push_back(H);
-    }
+    const multihomography::SyntheticScene clean = multihomography_perf::purifiedMerton(file);
+    const int n = (int)clean.homographies.size();
+    if (noisy < 0 || noisy >= n)
+        CV_Error(Error::StsBadArg, file + ": --noisy-plane must be in 1..numPlanes");
     Protocol p;
     p.name = cv::format("Merton College I, %d planes purified", n);
     p.planes = n;
     p.noisy = noisy;
     p.scene = [clean, noisy](double sigma, double ratio, int seed) {
-        multihomography::SyntheticScene sc = clean;
-        RNG rng((uint64)seed + 1);
-        sc.srcPoints.clear();
-        sc.dstPoints.clear();
-        for (size_t k = 0; k < clean.cleanSrc.size(); k++)
-        {
-            const double sk = sigma * ((int)k == noisy ? ratio : 1.0);
-            Mat a = clean.cleanSrc[k].clone(), b = clean.cleanDst[k].clone(), na(a.size(), CV_64F),
-                nb(b.size(), CV_64F);
-            rng.fill(na, RNG::NORMAL, 0, sk);
-            rng.fill(nb, RNG::NORMAL, 0, sk);
-            sc.srcPoints.push_back(a + na);
-            sc.dstPoints.push_back(b + nb);
-        }
-        return sc;
+        return multihomography_perf::noisyTrial(clean, sigma, ratio, noisy, seed);
     };
     return p;
 }

@@ -15,10 +15,16 @@
 #include <opencv2/multihomography.hpp>
 
 #include "pixel_bundle_adjustment.hpp"
+#include "../perf/merton_scene.hpp"  // purifiedMerton, noisyTrial (Sect. 5.1.2)
 
 #include <algorithm>
+#include <functional>
 #include <tuple>
 #include <cstdio>
+
+#ifndef MH_DATA_DIR
+#error "MH_DATA_DIR must name the samples/data folder"
+#endif
 
 namespace opencv_test {
 namespace {
@@ -362,22 +368,17 @@ class MultiHomography_SubspaceVsTruth : public ::testing::TestWithParam<Subspace
 {
 };
 
-// The mean error index (20) of `method` over all planes of c.scenes seeded scenes (those with an
-// undetermined plane left out) against BA-GT-0's, printed and checked against c.bound.
-void expectMeanNearBaGt0(const SubspaceVsTruthCase& c, int method, const char* name)
+// The mean error index (20) of `method` over all planes of `scenes` seeded scenes (those with an
+// undetermined plane left out) against BA-GT-0's, printed and checked against `bound`.
+void expectMeanNearBaGt0(const std::string& label, int scenes, double bound,
+                         const std::function<multihomography::SyntheticScene(int)>& scene,
+                         int method, const char* name)
 {
     std::vector<double> est, ba;
     int singular = 0, skipped = 0;
-    for (int seed = 0; seed < c.scenes; seed++)
+    for (int seed = 0; seed < scenes; seed++)
     {
-        multihomography::SyntheticSceneParams sp;
-        sp.numPlanes = c.planes;
-        sp.sigma = c.sigma;
-        sp.ratio = c.ratio;
-        if (c.planes < 3)
-            sp.noisyPlane = -1;
-        const multihomography::SyntheticScene sc =
-            multihomography::generateSyntheticScene(sp, seed);
+        const multihomography::SyntheticScene sc = scene(seed);
         if (anyPlaneUndetermined(sc))
         {
             skipped++;
@@ -385,7 +386,7 @@ void expectMeanNearBaGt0(const SubspaceVsTruthCase& c, int method, const char* n
         }
         const std::vector<Mat> He = refine(sc, method, true);
         const std::vector<Mat> Hb = bundleFromTruth(sc);
-        for (int k = 0; k < c.planes; k++)
+        for (size_t k = 0; k < sc.homographies.size(); k++)
         {
             try
             {
@@ -403,13 +404,29 @@ void expectMeanNearBaGt0(const SubspaceVsTruthCase& c, int method, const char* n
         }
     }
     const double ratio = mean(est) / mean(ba);
-    std::printf("%d planes, sigma %.1f, r %g, %d scenes (%d left out): %s mean %.5f "
-                "(median %.5f), BA-GT-0 mean %.5f (median %.5f): %.4fx (bound %.2fx)\n",
-                c.planes, c.sigma, c.ratio, c.scenes, skipped, name, mean(est), median(est),
-                mean(ba), median(ba), ratio, 1 + c.bound);
+    std::printf("%s, %d scenes (%d left out): %s mean %.5f (median %.5f), BA-GT-0 mean %.5f "
+                "(median %.5f): %.4fx (bound %.2fx)\n", label.c_str(), scenes, skipped, name,
+                mean(est), median(est), mean(ba), median(ba), ratio, 1 + bound);
     EXPECT_EQ(singular, 0);
-    EXPECT_LE(skipped, c.scenes / 4);
-    EXPECT_LE(ratio, 1 + c.bound);
+    EXPECT_LE(skipped, scenes / 4);
+    EXPECT_LE(ratio, 1 + bound);
+}
+
+// The same on the paper's synthetic scenes: n planes x 20 points, the third plane (when n >= 3)
+// r times noisier.
+void expectMeanNearBaGt0(const SubspaceVsTruthCase& c, int method, const char* name)
+{
+    const std::string label =
+        cv::format("%d planes, sigma %.1f, r %g", c.planes, c.sigma, c.ratio);
+    expectMeanNearBaGt0(label, c.scenes, c.bound, [&c](int seed) {
+        multihomography::SyntheticSceneParams sp;
+        sp.numPlanes = c.planes;
+        sp.sigma = c.sigma;
+        sp.ratio = c.ratio;
+        if (c.planes < 3)
+            sp.noisyPlane = -1;
+        return multihomography::generateSyntheticScene(sp, seed);
+    }, method, name);
 }
 
 TEST_P(MultiHomography_SubspaceVsTruth, subspace_mean_near_ba_gt0)
@@ -435,6 +452,30 @@ TEST_P(MultiHomography_BundleVsTruth, bundle_mean_near_ba_gt0)
 INSTANTIATE_TEST_CASE_P(Configurations, MultiHomography_BundleVsTruth, ::testing::Values(
     SubspaceVsTruthCase{3, 1.0, 1.0, 150, 0.03}, SubspaceVsTruthCase{3, 1.0, 3.0, 150, 0.03},
     SubspaceVsTruthCase{3, 1.0, 5.0, 150, 0.03}, SubspaceVsTruthCase{5, 1.0, 5.0, 80, 0.03}));
+
+// Sect. 5.1.2's protocol (Merton College I's corners purified onto their 6 planes, 10 to 124
+// points each; merton_scene.hpp), sigma 1 and 2.5, plane 5 r = 5 times noisier at sigma 1; all
+// planes' mean, 40 trials per cell. When written: SUBSPACE 1.0080x, 1.0255x (the noisy plane
+// is the farthest from BA-GT-0) and 1.0140x, BUNDLE 1.0000x in all three. Until stop 38 the
+// smallest plane dragged the subspace (method.md, step 6): SUBSPACE 1.07x at sigma 1 and 1.4x
+// at sigma 2.5 on the other planes (100 trials), BUNDLE, which starts from it, up to 1.8x.
+TEST(MultiHomography_SubspaceVsTruth, merton_purified_near_ba_gt0)
+{
+    const multihomography::SyntheticScene clean =
+        multihomography_perf::purifiedMerton(std::string(MH_DATA_DIR) + "/merton1/merton1.yml");
+    struct Cell { double sigma, ratio, subspaceBound; };
+    for (const Cell& c : {Cell{1.0, 1.0, 0.015}, Cell{1.0, 5.0, 0.04}, Cell{2.5, 1.0, 0.04}})
+    {
+        const std::string label = cv::format("Merton College I, sigma %.1f, r %g", c.sigma,
+                                             c.ratio);
+        const auto scene = [&](int seed) {
+            return multihomography_perf::noisyTrial(clean, c.sigma, c.ratio, 4, seed);
+        };
+        expectMeanNearBaGt0(label, 40, c.subspaceBound, scene, REFINE_HOMOGRAPHIES_SUBSPACE,
+                            "SUBSPACE");
+        expectMeanNearBaGt0(label, 40, 0.005, scene, REFINE_HOMOGRAPHIES_BUNDLE, "BUNDLE");
+    }
+}
 
 // Scenes with a PLANE_UNDETERMINED plane (left out of the comparisons with BA-GT-0) must not be
 // made worse by the transfer step: there (18) is flat across the plane's line and its
