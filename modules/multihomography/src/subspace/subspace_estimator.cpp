@@ -53,7 +53,8 @@ JointProblem jointProblem(const std::vector<PlanePoints>& pixelPlanes,
         // determined the two differ wildly: a 10-point plane of Merton College I whose own-frame
         // term at the truth is 8 had 17 000 in the joint frame (its DLT 80 degrees from the truth
         // there), and dragged (8) 20 degrees off the true translation (doc/method.md, Step 6).
-        const Matrix9d K = frameChange(dlts[i].frame, p.f), Kinv = frameChange(p.f, dlts[i].frame);
+        const Matrix9d K = frameChange(dlts[i].frame, p.f);
+        const Matrix9d Kinv = frameChange(p.f, dlts[i].frame);
         const double scale = (K * own.h).norm();
         const Matrix9d Wown = columnWeight(own.h, own.covariance).W;
         p.weight[i].W = (scale * scale) * Kinv.transpose() * Wown * Kinv;
@@ -135,9 +136,9 @@ CoreOutcome solveCore(const std::vector<Vector9d>& h, const std::vector<Matrix9d
     }
     // The previous round's minimum, under the new weights. The weights only went down, so (8)
     // is no higher there than the previous objective: without this start a round could end in
-    // a far worse basin than the one it left (Merton College I, sigma = 1: the objective went
-    // from 346 to 3863 after one plane's covariance was inflated, and the translation 21 degrees
-    // off, in 13 of 100 trials). It keeps the label of the start it descends from.
+    // a far worse basin than the one it left (Merton College I, sigma = 1, seed 64: the objective
+    // went from 346 to 3863 after one plane's covariance was inflated, and the translation 21
+    // degrees off). It keeps the label of the start it descends from.
     if (previous)
     {
         const CoreSolution sol = solveFromModel(previous->model);
