@@ -11,7 +11,7 @@
 // BA-DLT-0/1, BA-pro-0/1, BA-GT-0/1; 0 = objective (18), 1 = (17)) and the ML refinement.
 // Prints a Markdown table of means and medians per (sigma, r); optionally writes every error to
 // a CSV file, from which scripts/plot_accuracy.sh draws the layout of the paper's Figs. 2 and 3.
-//   accuracy_table [--scenes=100] [--sigmas=1,2.5] [--ratios=1,5] [--planes=3]
+//   accuracy_table [--scenes=100] [--sigmas=1,2.5] [--ratios=1,5] [--planes=3] [--transparent]
 //                  [--merton=samples/data/merton1/merton1.yml --noisy-plane=5]
 //                  [--csv=errors.csv] [--progress]
 //                  [--convergence | --convergence-only] [--model-test]
@@ -93,18 +93,22 @@ struct Protocol
     std::function<multihomography::SyntheticScene(double sigma, double ratio, int seed)> scene;
 };
 
-// Sect. 5.1.1: generateSyntheticScene, the third plane noisier.
-Protocol syntheticProtocol(int planes)
+// Sect. 5.1.1: generateSyntheticScene, the third plane (the second of 2) noisier; with
+// `transparent`, no plane hides another (SyntheticSceneParams::occlusion false), so that more than
+// about 6 planes can be drawn.
+Protocol syntheticProtocol(int planes, bool transparent)
 {
     Protocol p;
-    p.name = cv::format("%d planes x 20 points", planes);
+    p.name = cv::format("%d %splanes x 20 points", planes, transparent ? "transparent " : "");
     p.planes = planes;
-    p.noisy = 2;
-    p.scene = [planes](double sigma, double ratio, int seed) {
+    p.noisy = std::min(2, planes - 1);
+    p.scene = [planes, transparent, noisy = p.noisy](double sigma, double ratio, int seed) {
         multihomography::SyntheticSceneParams sp;
         sp.numPlanes = planes;
         sp.sigma = sigma;
         sp.ratio = ratio;
+        sp.noisyPlane = noisy;
+        sp.occlusion = !transparent;
         return multihomography::generateSyntheticScene(sp, seed);
     };
     return p;
@@ -232,7 +236,8 @@ int main(int argc, char** argv)
     CommandLineParser parser(argc, argv,
                              "{scenes|100|scenes per cell}{sigmas|1,2.5|noise levels (px)}"
                              "{ratios|1,5|noise ratios r of the third plane}"
-                             "{planes|3|planes per scene (the third is the noisy one)}"
+                             "{planes|3|planes per scene (the third, of 2 the second, is the noisy one)}"
+                             "{transparent||no plane hides another (for more than ~6 planes)}"
                              "{merton||Sect. 5.1.2: purified Merton College I (its merton1.yml)}"
                              "{noisy-plane|5|with --merton: the noisier plane (1-based)}"
                              "{convergence||also the study of Sect. 5.1.3}"
@@ -258,16 +263,16 @@ int main(int argc, char** argv)
     const bool convergence = only || parser.has("convergence");
     const double tolerance = parser.get<double>("tolerance");
     const bool modelTest = parser.has("model-test");
-    if (!parser.check() || scenes < 1 || planes < 3)
+    if (!parser.check() || scenes < 1 || planes < 2)
     {
         parser.printErrors();
-        std::fprintf(stderr, "expected --scenes >= 1 and --planes >= 3\n");
+        std::fprintf(stderr, "expected --scenes >= 1 and --planes >= 2\n");
         return 2;
     }
     Protocol proto;
     try
     {
-        proto = mertonFile.empty() ? syntheticProtocol(planes)
+        proto = mertonFile.empty() ? syntheticProtocol(planes, parser.has("transparent"))
                                    : mertonProtocol(mertonFile, noisyPlane - 1);
     }
     catch (const cv::Exception& e)

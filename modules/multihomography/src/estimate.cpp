@@ -156,6 +156,17 @@ double consistencyThreshold()
     return chiSquareQuantile(5.0, kTestLevelZ);
 }
 
+bool inconsistentPlane(double consistency, int dof)
+{
+    // 5 F(5, dof) lies above chi^2_5 in the tail: the F tail is needed only above its quantile.
+    if (!(consistency > consistencyThreshold()))
+        return false;
+    if (dof <= 0)
+        return true;
+    const double level = 0.5 * std::erfc(kTestLevelZ / std::sqrt(2.0));  // 0.001
+    return fisherUpperTail(consistency / 5.0, 5.0, dof) < level;
+}
+
 MethodResult estimateDltMethod(const std::vector<PlaneDlt>& dlts)
 {
     MethodResult r;

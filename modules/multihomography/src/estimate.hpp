@@ -115,9 +115,17 @@ NoiseLevels transferNoiseLevels(const std::vector<PlanePoints>& pixelPlanes,
 //! Sampson error from its own minimum, over sigma^2 (RefineHomographiesReport::planeConsistency).
 double planeConsistency(const PlaneDlt& p, const Vector9d& h, double sigma);
 
-//! A plane restricted to the shared motion loses 5 of its 8 degrees of freedom: planeConsistency
-//! is about chi^2_5 when it shares the motion; above this 0.999 quantile, it does not.
+//! A plane restricted to the shared motion loses 5 of its 8 degrees of freedom: its excess
+//! Sampson error over its own minimum is about sigma^2 chi^2_5 when it shares the motion.
+//! The 0.999 quantile of chi^2_5, sigma taken as known: above it, SUBSPACE's reweighting
+//! (step 8) down-weights the plane.
 double consistencyThreshold();
+
+//! planeConsistency divides that excess by the plane's estimated sigma^2, itself
+//! sigma^2 chi^2_dof / dof and independent of it, so it is then 5 F(5, dof) (chi^2_5 when dof
+//! is 0). True when it lies above the 0.999 quantile of that distribution: the plane does not
+//! share the motion found and keeps its own DLT.
+bool inconsistentPlane(double consistency, int dof);
 
 //! What the solver of (8) reports (RefineHomographiesReport::objective and the four fields after
 //! it), with the solution and, for the refinements, the solution from each initialization.

@@ -275,10 +275,12 @@ static void validateParams(const RefineHomographiesParams& params, int n)
                                          n));
         const bool subspace = m == REFINE_HOMOGRAPHIES_SUBSPACE ||
                               start == REFINE_HOMOGRAPHIES_START_SUBSPACE;
-        if (subspace && n == 2 && !(init & REFINE_HOMOGRAPHIES_INIT_EPIPOLE))
+        if (subspace && n == 2 &&
+            !(init & (REFINE_HOMOGRAPHIES_INIT_EPIPOLE | REFINE_HOMOGRAPHIES_INIT_INITIAL)))
             CV_Error(Error::StsBadArg, "params.initialization: with 2 planes the translation "
-                                       "can only come from the epipole; expected "
-                                       "REFINE_HOMOGRAPHIES_INIT_EPIPOLE or _INIT_BOTH");
+                                       "can only come from the epipole or the caller's "
+                                       "homographies; expected REFINE_HOMOGRAPHIES_INIT_EPIPOLE, "
+                                       "_INIT_BOTH or _INIT_INITIAL");
     }
 }
 
@@ -297,7 +299,7 @@ RefineInput readRefineInput(InputArrayOfArrays srcPoints, InputArrayOfArrays dst
                               (refine && params.refinementStart ==
                                              REFINE_HOMOGRAPHIES_START_SUBSPACE);
     if ((refine && params.refinementStart == REFINE_HOMOGRAPHIES_START_INITIAL) ||
-        (subspaceRuns && (params.initialization & REFINE_HOMOGRAPHIES_INIT_INITIAL) && n >= 3))
+        (subspaceRuns && (params.initialization & REFINE_HOMOGRAPHIES_INIT_INITIAL)))
         input.initial = readInitialHomographies(initialHomographies, n);
     return input;
 }

@@ -356,12 +356,13 @@ struct SubspaceVsTruthCase
     double sigma, ratio;
     int scenes;
     double bound;  // allowed relative excess of the SUBSPACE mean over the BA-GT-0 mean
+    bool occlusion = true;  // SyntheticSceneParams::occlusion (false: transparent planes)
 };
 
 void PrintTo(const SubspaceVsTruthCase& c, std::ostream* os)
 {
-    *os << c.planes << " planes, sigma " << c.sigma << ", r " << c.ratio << ", " << c.scenes
-        << " scenes";
+    *os << c.planes << (c.occlusion ? "" : " transparent") << " planes, sigma " << c.sigma
+        << ", r " << c.ratio << ", " << c.scenes << " scenes";
 }
 
 class MultiHomography_SubspaceVsTruth : public ::testing::TestWithParam<SubspaceVsTruthCase>
@@ -416,15 +417,15 @@ void expectMeanNearBaGt0(const std::string& label, int scenes, double bound,
 // r times noisier.
 void expectMeanNearBaGt0(const SubspaceVsTruthCase& c, int method, const char* name)
 {
-    const std::string label =
-        cv::format("%d planes, sigma %.1f, r %g", c.planes, c.sigma, c.ratio);
+    const std::string label = cv::format("%d %splanes, sigma %.1f, r %g", c.planes,
+                                         c.occlusion ? "" : "transparent ", c.sigma, c.ratio);
     expectMeanNearBaGt0(label, c.scenes, c.bound, [&c](int seed) {
         multihomography::SyntheticSceneParams sp;
         sp.numPlanes = c.planes;
         sp.sigma = c.sigma;
         sp.ratio = c.ratio;
-        if (c.planes < 3)
-            sp.noisyPlane = -1;
+        sp.noisyPlane = std::min(2, c.planes - 1);
+        sp.occlusion = c.occlusion;
         return multihomography::generateSyntheticScene(sp, seed);
     }, method, name);
 }
@@ -452,6 +453,46 @@ TEST_P(MultiHomography_BundleVsTruth, bundle_mean_near_ba_gt0)
 INSTANTIATE_TEST_CASE_P(Configurations, MultiHomography_BundleVsTruth, ::testing::Values(
     SubspaceVsTruthCase{3, 1.0, 1.0, 150, 0.03}, SubspaceVsTruthCase{3, 1.0, 3.0, 150, 0.03},
     SubspaceVsTruthCase{3, 1.0, 5.0, 150, 0.03}, SubspaceVsTruthCase{5, 1.0, 5.0, 80, 0.03}));
+
+// REFINE_HOMOGRAPHIES_START_INITIAL from the true homographies (BA-GT-0, as accuracy_table runs
+// it) with 2 planes: t comes from their homology, so the refinement starts at the true motion
+// and ends where the independent BA from the truth ends (bundleFromTruth, the same refineMotion).
+// Until stop 39 two planes took t from the epipole of the noisy points instead; on seed 7 of
+// this protocol that refinement ended in another minimum (plane errors 1.075 and 3.310 px
+// against 0.842 and 2.733).
+TEST(MultiHomography_BundleVsTruth, two_planes_start_at_the_true_motion)
+{
+    double worst = 0;
+    for (int seed = 0; seed < 20; seed++)
+    {
+        multihomography::SyntheticSceneParams sp;
+        sp.numPlanes = 2;
+        sp.noisyPlane = 1;
+        sp.ratio = 3;
+        const multihomography::SyntheticScene sc =
+            multihomography::generateSyntheticScene(sp, seed);
+        RefineHomographiesParams p;
+        p.method = REFINE_HOMOGRAPHIES_BUNDLE;
+        p.refinementStart = REFINE_HOMOGRAPHIES_START_INITIAL;
+        std::vector<Mat> masks, H;
+        for (const Mat& m : sc.srcPoints)
+            masks.push_back(Mat::ones(m.rows, 1, CV_8U));
+        RefineHomographiesReport report;
+        refineHomographies(sc.srcPoints, sc.dstPoints, H, report, p, masks, sc.homographies);
+        const std::vector<Mat> Hb = bundleFromTruth(sc);
+        for (int k = 0; k < 2; k++)
+        {
+            const double e =
+                multihomography::homographyErrorIndex(H[k], sc.cleanSrc[k], sc.cleanDst[k]);
+            const double eb =
+                multihomography::homographyErrorIndex(Hb[k], sc.cleanSrc[k], sc.cleanDst[k]);
+            worst = std::max(worst, std::abs(e - eb) / eb);
+        }
+    }
+    std::printf("2 planes, START_INITIAL from the truth against BA from the true motion: worst "
+                "relative difference of the error index %.3g\n", worst);
+    EXPECT_LT(worst, 1e-4);
+}
 
 // Sect. 5.1.2's protocol (Merton College I's corners purified onto their 6 planes, 10 to 124
 // points each; merton_scene.hpp), sigma 1 and 2.5, plane 5 r = 5 times noisier at sigma 1; all
@@ -562,16 +603,20 @@ TEST(MultiHomography_SubspaceStarts, spread_starts_lower_the_mean_error)
 INSTANTIATE_TEST_CASE_P(Configurations, MultiHomography_SubspaceVsTruth, ::testing::Values(
     SubspaceVsTruthCase{3, 1.0, 1.0, 60, 0.01}, SubspaceVsTruthCase{2, 1.0, 1.0, 60, 0.01},
     SubspaceVsTruthCase{4, 1.0, 1.0, 60, 0.01}, SubspaceVsTruthCase{3, 2.5, 1.0, 60, 0.02},
-    SubspaceVsTruthCase{3, 1.0, 3.0, 60, 0.01}, SubspaceVsTruthCase{5, 1.0, 1.0, 60, 0.01}));
+    SubspaceVsTruthCase{3, 1.0, 3.0, 60, 0.01}, SubspaceVsTruthCase{5, 1.0, 1.0, 60, 0.01},
+    SubspaceVsTruthCase{8, 1.0, 5.0, 60, 0.01, false},
+    SubspaceVsTruthCase{12, 1.0, 1.0, 60, 0.01, false},
+    SubspaceVsTruthCase{12, 2.5, 5.0, 60, 0.02, false}));
 
 // NOT met, kept at the bounds and disabled (run them with
 // --gtest_also_run_disabled_tests). Measured on these seeds: 3 planes sigma 1 r 5: 1.0121x
 // (1.0179x without the transfer step); sigma 2.5 r 5: 1.0537x (1.2947x without), with 29 of
 // 60 scenes left out. BUNDLE itself, from the same starts, is 1.029x at sigma 1 r 5 on seeds
 // 1000-1099: BA-GT-0 starts at the truth, and on a few scenes (18) has a lower minimum near it
-// than the one reached from the data (doc/method.md, "Step 8b"). 8 planes x 20 points:
-// generateSyntheticScene cannot place them with its default parameters (seed 0), so that
-// configuration is not run.
+// than the one reached from the data (doc/method.md, "Step 8b"). 8 and 12 planes run above with
+// transparent planes (SyntheticSceneParams::occlusion false): with occlusion the redraws cannot
+// place them. The plane-count grid of stop 39 (2-5 planes occluded, 8 and 12 transparent,
+// seeds 0-99 and 1000-1099) is in doc/method.md, "SUBSPACE against BA-GT-0 by plane count".
 INSTANTIATE_TEST_CASE_P(DISABLED_NotMet, MultiHomography_SubspaceVsTruth, ::testing::Values(
     SubspaceVsTruthCase{3, 1.0, 5.0, 60, 0.01}, SubspaceVsTruthCase{3, 2.5, 5.0, 60, 0.02}));
 

@@ -82,6 +82,7 @@ TEST(MultiHomography_SyntheticScene, default_params)
     EXPECT_EQ(1.0, p.ratio);
     EXPECT_EQ(2, p.noisyPlane);
     EXPECT_EQ(256.0, p.imageHalfSize);
+    EXPECT_TRUE(p.occlusion);
 }
 
 TEST(MultiHomography_SyntheticScene, layout)
@@ -435,6 +436,65 @@ TEST(MultiHomography_SyntheticScene, other_plane_counts)
                           1e-9 * p.imageHalfSize);
         }
     }
+}
+
+// Transparent segments (occlusion = false): 8 and 12 planes can be drawn (with occlusion the
+// redraws give up), the true homographies stay exact, and some kept points lie behind another
+// plane's segment as seen from a camera, which the default never keeps
+// (geometry_follows_the_protocol).
+TEST(MultiHomography_SyntheticScene, transparent_planes)
+{
+    int hidden = 0;
+    for (int planes : {8, 12})
+    {
+        SyntheticSceneParams p;
+        p.numPlanes = planes;
+        p.occlusion = false;
+        for (int seed = 0; seed < 5; seed++)
+        {
+            const SyntheticScene s = generateSyntheticScene(p, seed);
+            ASSERT_EQ((size_t)planes, s.homographies.size());
+            // Each plane's triangulated points (homogeneous rows) and the plane through them.
+            std::vector<Mat> X(planes);
+            std::vector<Vec4d> plane(planes);
+            for (int k = 0; k < planes; k++)
+            {
+                EXPECT_LT(homographyErrorIndex(s.homographies[k], s.cleanSrc[k], s.cleanDst[k]),
+                          1e-9 * p.imageHalfSize);
+                Mat Xh;
+                triangulatePoints(s.P1, s.P2, s.cleanSrc[k].t(), s.cleanDst[k].t(), Xh);
+                X[k] = Xh.t();
+                for (int j = 0; j < p.pointsPerPlane; j++)
+                    X[k].row(j) /= X[k].at<double>(j, 3);
+                Mat w, u, vt;
+                SVD::compute(X[k], w, u, vt, SVD::FULL_UV);
+                plane[k] = Vec4d(vt.at<double>(3, 0), vt.at<double>(3, 1), vt.at<double>(3, 2),
+                                 vt.at<double>(3, 3));
+            }
+            const Vec3d C1 = cameraCenter(s.P1), C2 = cameraCenter(s.P2);
+            for (int k = 0; k < planes; k++)
+                for (int j = 0; j < p.pointsPerPlane; j++)
+                {
+                    const Vec3d Xj(X[k].at<double>(j, 0), X[k].at<double>(j, 1),
+                                   X[k].at<double>(j, 2));
+                    bool behind = false;
+                    for (const Vec3d& C : {C1, C2})
+                        for (int m = 0; m < planes; m++)
+                        {
+                            const Vec3d nm(plane[m][0], plane[m][1], plane[m][2]);
+                            const double sRay = -(nm.dot(C) + plane[m][3]) / nm.dot(Xj - C);
+                            if (m == k || sRay <= 1e-6 || sRay >= 1 - 1e-6)
+                                continue;
+                            const Vec3d P = C + sRay * (Xj - C);
+                            behind |= std::abs(P[0]) < 10 - 1e-6 && std::abs(P[1]) < 10 - 1e-6;
+                        }
+                    hidden += behind;
+                }
+        }
+    }
+    std::printf("transparent planes: %d of %d kept points lie behind another plane's segment\n",
+                hidden, 5 * 20 * (8 + 12));
+    EXPECT_GT(hidden, 0);
 }
 
 TEST(MultiHomography_SyntheticScene, error_index_zero_for_truth_and_positive_on_noise)

@@ -2,7 +2,8 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
-// t from M: the bounded number of pairs, and SUBSPACE near BA-GT-0 with many planes.
+// t from M: the bounded number of pairs, and SUBSPACE near BA-GT-0 with many planes; t from the
+// homology of two homographies.
 
 #include "test_precomp.hpp"
 
@@ -207,6 +208,41 @@ TEST(MultiHomography_TranslationPairs, subspace_near_ba_gt0_with_many_planes)
                     "(%.4fx)\n", n, ms, mb, ms / mb);
         EXPECT_LE(ms, 1.01 * mb) << n << " planes";
     }
+}
+
+// translationFromHomology (the caller's t for two planes, REFINE_HOMOGRAPHIES_START_INITIAL and
+// INIT_INITIAL): from the two true homographies of a scene of Sect. 5.1.1 it recovers the true
+// epipole t (up to sign) to rounding, in either order; two equal homographies have no t.
+TEST(MultiHomography_TranslationPairs, homology_of_two_true_homographies_gives_t)
+{
+    const auto vec9 = [](const Mat& H) {
+        Vector9d h;
+        for (int k = 0; k < 9; k++)
+            h[k] = H.at<double>(k / 3, k % 3);
+        return h;
+    };
+    multihomography::SyntheticSceneParams sp;
+    sp.numPlanes = 2;
+    sp.noisyPlane = -1;
+    double worst = 0;
+    for (int seed = 0; seed < 20; seed++)
+    {
+        const multihomography::SyntheticScene sc = multihomography::generateSyntheticScene(sp, seed);
+        const Eigen::Vector3d truth(sc.t.at<double>(0), sc.t.at<double>(1), sc.t.at<double>(2));
+        for (int order = 0; order < 2; order++)
+        {
+            Eigen::Vector3d t;
+            ASSERT_TRUE(translationFromHomology(vec9(sc.homographies[order]),
+                                                vec9(sc.homographies[1 - order]), t));
+            worst = std::max(worst, std::min((t - truth).norm(), (t + truth).norm()));
+        }
+    }
+    std::printf("t from the homology of the true homographies: worst error %.3g\n", worst);
+    EXPECT_LT(worst, 1e-8);
+    Eigen::Vector3d t;
+    multihomography::SyntheticScene sc = multihomography::generateSyntheticScene(sp, 0);
+    EXPECT_FALSE(translationFromHomology(vec9(sc.homographies[0]), vec9(2 * sc.homographies[0]),
+                                         t));
 }
 
 } // namespace

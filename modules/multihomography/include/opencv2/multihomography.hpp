@@ -109,8 +109,8 @@ enum RefineHomographiesInitialization
     //! Run both and keep the result with the lower objective (8) (the default, with
     //! REFINE_HOMOGRAPHIES_INIT_SPREAD).
     REFINE_HOMOGRAPHIES_INIT_BOTH = 3,
-    //! \f$t\f$ from the caller's `initialHomographies` (the null space of their \f$M\f$);
-    //! needs \f$n \ge 3\f$. Meant for studies with the ground truth (Sect. 5.1.3 of
+    //! \f$t\f$ from the caller's `initialHomographies` (the null space of their \f$M\f$; for
+    //! \f$n = 2\f$ the fixed point of their homology \f$H_2 H_1^{-1}\f$). Meant for studies with the ground truth (Sect. 5.1.3 of
     //! @cite ChenSuter2009: the minimum of (8) reached from the true \f$t\f$ stands for the
     //! global one); combined with the other bits, the lowest objective (8) wins.
     REFINE_HOMOGRAPHIES_INIT_INITIAL = 4,
@@ -149,11 +149,12 @@ enum RefineHomographiesStatus
     //! The solver of (8) stopped at criteria.maxCount before meeting criteria.epsilon.
     REFINE_HOMOGRAPHIES_MAX_ITERATIONS = 8,
     //! Some planes fitted the joint subspace much worse than their noise allows (see
-    //! RefineHomographiesReport::planeConsistency); their covariances were inflated by the excess
-    //! and (8) solved again.
+    //! RefineHomographiesReport::planeConsistency above the 0.999 quantile of chi^2_5); their
+    //! covariances were inflated by the excess and (8) solved again.
     REFINE_HOMOGRAPHIES_PLANES_REWEIGHTED = 16,
     //! After the reweighting, some plane still fitted the subspace far worse than its noise
-    //! allows (planeConsistency above the 0.999 quantile of chi^2_5), or its constrained
+    //! allows (planeConsistency above the 0.999 quantile of 5 F(5, nu), nu the degrees of
+    //! freedom of the plane's estimated sigma, 2p - 8 for p points), or its constrained
     //! homography was singular: that plane received its own normalized DLT homography (not
     //! raised by BUNDLE and ML, which refine every plane).
     REFINE_HOMOGRAPHIES_INCONSISTENT_PLANE = 32,

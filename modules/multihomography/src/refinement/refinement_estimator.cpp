@@ -84,10 +84,11 @@ CameraMatrices readCameraMatrices(const RefineHomographiesParams& params)
 
 // The motion closest to the DLT estimates of `dlt` (START_DLT and the fallback of an improbable
 // refinement) or to the caller's homographies (START_INITIAL, with the DLT's covariances, which
-// only rank the planes for M), in the joint frame. The caller's homographies: t from their M
-// (exact for the truth). The DLT: t from their M and from the epipole, both refined (nearly
-// parallel planes make M unreliable, and a start from it alone then often ends in a poor
-// minimum). Empty when n < 3 and the epipole is undetermined.
+// only rank the planes for M), in the joint frame. The caller's homographies: t from their M,
+// or for two planes from their homology (exact for the truth). The DLT: t from their M and from
+// the epipole, both refined (nearly parallel planes make M unreliable, and a start from it
+// alone then often ends in a poor minimum). Empty when n < 3, the homology (of the caller's) fails and the epipole is
+// undetermined.
 std::vector<MotionModel> homographyStarts(const JointFrame& joint, const MethodResult& dlt,
                                           const std::vector<Eigen::Matrix3d>& initialHomographies,
                                           const RefineHomographiesParams& params)
@@ -109,7 +110,10 @@ std::vector<MotionModel> homographyStarts(const JointFrame& joint, const MethodR
     Eigen::Vector3d t;
     if (n >= 3)
         motions.push_back(motionFromCore(initialModel(h, translationFromHomographies(h, cov).t)));
-    if ((n < 3 || !fromInitial) && epipoleFromFundamental(concatenatePlanes(joint.planes), t))
+    else if (fromInitial && translationFromHomology(h[0], h[1], t))
+        motions.push_back(motionFromCore(initialModel(h, t)));
+    if ((motions.empty() || !fromInitial) &&
+        epipoleFromFundamental(concatenatePlanes(joint.planes), t))
         motions.push_back(motionFromCore(initialModel(h, t)));
     return motions;
 }

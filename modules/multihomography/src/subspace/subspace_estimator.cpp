@@ -277,10 +277,12 @@ SubspaceFit fitSubspace(const JointProblem& p, const std::vector<PlaneDlt>& dlts
     // from the joint centroid can be far too optimistic (its coefficients in the joint frame are
     // barely determined), and such a plane then drags the subspace. The check: restricted to
     // the subspace, a plane loses 5 of its 8 degrees of freedom, so its Sampson error should
-    // grow by about sigma_i^2 chi^2_5. A plane above the 0.999 quantile has its covariance
-    // inflated by the excess, and (8) is solved again (at most kRounds times).
+    // grow by about sigma_i^2 chi^2_5. A plane above its 0.999 quantile has its covariance
+    // inflated by the excess, and (8) is solved again (at most kRounds times). Down-weighting is
+    // soft, so it takes sigma_i as known; the DLT fallback after it (estimateJointly) discards
+    // the joint estimate and uses the calibrated level (inconsistentPlane).
     const int kRounds = 10;
-    const double kExpected = 5.0, kThreshold = consistencyThreshold();
+    const double kExpected = 5.0, kReweight = consistencyThreshold();
     SubspaceFit fit;
     Eigen::Vector3d epipole;
     bool haveEpipole = false;
@@ -291,15 +293,18 @@ SubspaceFit fitSubspace(const JointProblem& p, const std::vector<PlaneDlt>& dlts
             fit.status |= REFINE_HOMOGRAPHIES_NO_EPIPOLE;
     }
     // The caller's t (REFINE_HOMOGRAPHIES_INIT_INITIAL): the plain null space of their M in
-    // the joint frame.
+    // the joint frame, or for two planes their homology.
     Eigen::Vector3d initialT;
+    bool haveInitialT = false;
     if (!initialHomographies.empty())
     {
         std::vector<Vector9d> hInit(n);
         for (int i = 0; i < n; i++)
             hInit[i] =
                 vecRowMajor(p.f.Tp * initialHomographies[i] * p.f.T.inverse()).normalized();
-        initialT = translationFromHomographies(hInit, cov).t;
+        if (n >= 3)
+            initialT = translationFromHomographies(hInit, cov).t;
+        haveInitialT = n >= 3 || translationFromHomology(hInit[0], hInit[1], initialT);
     }
     for (int i = 0; i < n; i++)
     {
@@ -318,15 +323,15 @@ SubspaceFit fitSubspace(const JointProblem& p, const std::vector<PlaneDlt>& dlts
     for (int round = 0;; round++)
     {
         fit.core = solveCore(p.h, cov, w, haveEpipole ? &epipole : nullptr,
-                             initialHomographies.empty() ? nullptr : &initialT,
+                             haveInitialT ? &initialT : nullptr,
                              round > 0 ? &fit.core : nullptr, params, fit.status);
         constrainPlanes(fit, p, dlts);
         const double worst = *std::max_element(fit.consistency.begin(), fit.consistency.end());
-        if (worst < kThreshold || round == kRounds)
+        if (worst < kReweight || round == kRounds)
             break;
         fit.status |= REFINE_HOMOGRAPHIES_PLANES_REWEIGHTED;
         for (int i = 0; i < n; i++)
-            if (fit.consistency[i] > kThreshold)
+            if (fit.consistency[i] > kReweight)
             {
                 // The weight of a covariance scaled by f is the weight scaled by 1 / f.
                 const double f = fit.consistency[i] / kExpected;
@@ -359,7 +364,6 @@ MethodResult subspaceResult(const JointProblem& p, const std::vector<PlaneDlt>& 
     r.core = fit.core;
     if (output == JointOutput::SUBSPACE)
         return r;
-    const double kThreshold = consistencyThreshold();
     r.estimates.resize(n);
     std::vector<bool> shares(n);
     for (int i = 0; i < n; i++)
@@ -370,7 +374,7 @@ MethodResult subspaceResult(const JointProblem& p, const std::vector<PlaneDlt>& 
         // found: it keeps its own DLT, and the status says so.
         const Eigen::Vector3d sv =
             Eigen::JacobiSVD<Eigen::Matrix3d>(unvecRowMajor(fit.hOwn[i])).singularValues();
-        shares[i] = sv[2] > 1e-3 * sv[0] && !(fit.consistency[i] > kThreshold);
+        shares[i] = sv[2] > 1e-3 * sv[0] && !inconsistentPlane(fit.consistency[i], p.nl.dof[i]);
         if (!shares[i])
         {
             r.status |= REFINE_HOMOGRAPHIES_INCONSISTENT_PLANE;

@@ -2,13 +2,15 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
-// t from >= 3 homographies (Chen & Suter 2009, Sect. 3.2.1: M, its null space, S) and from
-// the epipole.
+// t from >= 3 homographies (Chen & Suter 2009, Sect. 3.2.1: M, its null space, S), from two
+// (their homology) and from the epipole.
 
 #include "precomp.hpp"
 #include "subspace/translation.hpp"
 #include "subspace/dlt.hpp"
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <Eigen/SVD>
 #include <algorithm>
 #include <numeric>
@@ -104,6 +106,29 @@ TranslationEstimate translationFromHomographies(const std::vector<Vector9d>& h,
     out.wellConditioned = sv.size() >= 3 && sv[0] > 0 && sv[2] > tol * sv[0] &&
                           sS[0] > 0 && sS[1] > tol * sS[0];
     return out;
+}
+
+bool translationFromHomology(const Vector9d& h1, const Vector9d& h2, Eigen::Vector3d& t)
+{
+    const Eigen::Matrix3d H1 = unvecRowMajor(h1), H2 = unvecRowMajor(h2);
+    const Eigen::FullPivLU<Eigen::Matrix3d> lu(H1);
+    if (!lu.isInvertible())
+        return false;
+    const Eigen::Matrix3d G = H2 * lu.inverse();
+    const Eigen::Vector3cd lambda = Eigen::EigenSolver<Eigen::Matrix3d>(G, false).eigenvalues();
+    int a = 0, b = 1;
+    for (int i = 0; i < 3; i++)
+        for (int j = i + 1; j < 3; j++)
+            if (std::abs(lambda[i] - lambda[j]) < std::abs(lambda[a] - lambda[b]))
+                a = i, b = j;
+    const double mu = 0.5 * (lambda[a].real() + lambda[b].real());
+    Eigen::JacobiSVD<Eigen::Matrix3d> svd(G - mu * Eigen::Matrix3d::Identity(),
+                                          Eigen::ComputeFullU);
+    const Eigen::Vector3d s = svd.singularValues();
+    if (!(s[0] > 1e-12 * G.norm()))
+        return false;
+    t = svd.matrixU().col(0);
+    return true;
 }
 
 bool epipoleFromFundamental(const PlanePoints& all, Eigen::Vector3d& t)

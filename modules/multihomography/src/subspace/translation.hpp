@@ -2,8 +2,8 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
-// t from >= 3 homographies (Chen & Suter 2009, Sect. 3.2.1: M, its null space, S) and from
-// the epipole.
+// t from >= 3 homographies (Chen & Suter 2009, Sect. 3.2.1: M, its null space, S), from two
+// (their homology) and from the epipole.
 
 #ifndef OPENCV_MULTIHOMOGRAPHY_TRANSLATION_HPP
 #define OPENCV_MULTIHOMOGRAPHY_TRANSLATION_HPP
@@ -51,6 +51,14 @@ const int kMaxPlanesInM = 3;
 TranslationEstimate translationFromHomographies(const std::vector<Vector9d>& h,
                                                 const std::vector<Matrix9d>& covariances,
                                                 int maxPlanes = kMaxPlanesInM);
+
+/** t from two homographies: \f$G = H_2 H_1^{-1} \propto I + t w^T\f$ (a planar homology,
+\f$w^T = (v_2 - v_1)^T (A + t v_1^T)^{-1}\f$), so \f$G - \mu I\f$ is of rank one, its columns
+along t, for \f$\mu\f$ the double eigenvalue of G. \f$\mu\f$ is the mean real part of the two
+closest eigenvalues and t the left singular vector of \f$G - \mu I\f$ of its largest singular
+value. Exact for noise-free homographies. Returns false when H_1 is singular or G is a multiple of
+the identity to working precision (the two planes coincide). */
+bool translationFromHomology(const Vector9d& h1, const Vector9d& h2, Eigen::Vector3d& t);
 
 /** The epipole in view 2, t ~ e' with e'^T F = 0, from the fundamental matrix F of all
 correspondences by the 8-point algorithm with rank-2 enforcement (points already jointly

@@ -16,7 +16,8 @@ namespace cv {
 namespace multihomography {
 
 SyntheticSceneParams::SyntheticSceneParams()
-    : numPlanes(3), pointsPerPlane(20), sigma(1.0), ratio(1.0), noisyPlane(2), imageHalfSize(256)
+    : numPlanes(3), pointsPerPlane(20), sigma(1.0), ratio(1.0), noisyPlane(2), imageHalfSize(256),
+      occlusion(true)
 {
 }
 
@@ -247,7 +248,8 @@ SyntheticScene generateSyntheticScene(const SyntheticSceneParams& params, int se
                 const double y = rng.uniform(-kSegmentHalfWidth, kSegmentHalfWidth);
                 const Vec3d X(x, y, (P.c - P.n[0] * x - P.n[1] * y) / P.n[2]);
                 Vec2d u1, u2;
-                if (!isVisible(X, k, planes, C1) || !isVisible(X, k, planes, C2) ||
+                if ((params.occlusion &&
+                     (!isVisible(X, k, planes, C1) || !isVisible(X, k, planes, C2))) ||
                     !projectUnitFocal(R1, C1, X, u1) || !projectUnitFocal(R2, C2, X, u2))
                     continue;
                 img1[k].push_back(u1);

@@ -43,6 +43,11 @@ struct CV_EXPORTS_W_SIMPLE SyntheticSceneParams
     //! The noise-free image points of both views are scaled by one common factor so that all of
     //! them lie in (-imageHalfSize, imageHalfSize) in both coordinates (256 by default), > 0.
     CV_PROP_RW double imageHalfSize;
+    //! When true (the default, the paper's setting), a point is kept only where no other plane's
+    //! segment hides it from either camera. When false the segments are transparent: every
+    //! point is kept, the planes may overlap in the images, and any number of planes can be
+    //! drawn (the hidden-plane redraws of generateSyntheticScene give up beyond about 6 planes).
+    CV_PROP_RW bool occlusion;
 };
 
 /** @brief A synthetic two-view scene of several planes, with ground truth.
@@ -97,7 +102,8 @@ the z-axis and the plane (its normal is tilted from the z-axis by 90 degrees min
 towards a random azimuth \f$U(0, 2\pi)\f$). Its points have \f$x, y \sim U(-10, 10)\f$ and z on
 the plane; a point is kept only when no other plane's segment (the part of that plane with
 \f$x, y \in [-10, 10]\f$) lies between it and either camera center, until pointsPerPlane points
-are kept. The segments often hide a plane completely (for 3 planes, in about 40% of the
+are kept (with SyntheticSceneParams::occlusion false, every drawn point is kept). The segments
+often hide a plane completely (for 3 planes, in about 40% of the
 configurations): when fewer than pointsPerPlane visible points of a plane are found in
 1000 pointsPerPlane draws, all the planes are drawn again (the cameras are kept), up to 200
 times; then cv::Exception is raised (e.g. for too many planes).
