@@ -428,6 +428,25 @@ TEST(MultiHomography_Api, initialization_from_initial_homographies)
                   1e-8) << i;
 }
 
+// INIT_INITIAL with 2 planes (t from the homology of the caller's homographies, stop 39; until
+// then 2 planes needed INIT_EPIPOLE): alone it runs, and the noise-free scene is recovered.
+TEST(MultiHomography_Api, initialization_from_initial_homographies_two_planes)
+{
+    multihomography::SyntheticSceneParams sp;
+    sp.numPlanes = 2;
+    sp.noisyPlane = -1;
+    const SyntheticScene sc = multihomography::generateSyntheticScene(sp, 3);
+    const RefineHomographiesParams pInit = paramsFor(REFINE_HOMOGRAPHIES_SUBSPACE,
+                                                     REFINE_HOMOGRAPHIES_SOLVER_LM, true,
+                                                     REFINE_HOMOGRAPHIES_INIT_INITIAL);
+    const Result clean = refine(sc.cleanSrc, sc.cleanDst, pInit, noArray(), sc.homographies);
+    EXPECT_EQ(REFINE_HOMOGRAPHIES_INIT_INITIAL, clean.report.initialization);
+    EXPECT_EQ(-1, clean.report.objectiveFromEpipole);
+    for (size_t i = 0; i < sc.homographies.size(); i++)
+        EXPECT_LT(cv::norm(scaledToH33(clean.H[i]) - scaledToH33(sc.homographies[i]), NORM_INF),
+                  1e-8) << i;
+}
+
 TEST(MultiHomography_Api, dlt_report)
 {
     const SyntheticScene sc = makeScene(4);

@@ -108,9 +108,7 @@ std::vector<MotionModel> homographyStarts(const JointFrame& joint, const MethodR
     }
     std::vector<MotionModel> motions;
     Eigen::Vector3d t;
-    if (n >= 3)
-        motions.push_back(motionFromCore(initialModel(h, translationFromHomographies(h, cov).t)));
-    else if (fromInitial && translationFromHomology(h[0], h[1], t))
+    if ((n >= 3 || fromInitial) && translationFromInitial(h, cov, t))
         motions.push_back(motionFromCore(initialModel(h, t)));
     if ((motions.empty() || !fromInitial) &&
         epipoleFromFundamental(concatenatePlanes(joint.planes), t))

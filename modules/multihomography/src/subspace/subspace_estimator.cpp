@@ -302,9 +302,7 @@ SubspaceFit fitSubspace(const JointProblem& p, const std::vector<PlaneDlt>& dlts
         for (int i = 0; i < n; i++)
             hInit[i] =
                 vecRowMajor(p.f.Tp * initialHomographies[i] * p.f.T.inverse()).normalized();
-        if (n >= 3)
-            initialT = translationFromHomographies(hInit, cov).t;
-        haveInitialT = n >= 3 || translationFromHomology(hInit[0], hInit[1], initialT);
+        haveInitialT = translationFromInitial(hInit, cov, initialT);
     }
     for (int i = 0; i < n; i++)
     {

@@ -131,6 +131,16 @@ bool translationFromHomology(const Vector9d& h1, const Vector9d& h2, Eigen::Vect
     return true;
 }
 
+bool translationFromInitial(const std::vector<Vector9d>& h,
+                            const std::vector<Matrix9d>& covariances, Eigen::Vector3d& t)
+{
+    CV_Assert(h.size() >= 2 && h.size() == covariances.size());
+    if (h.size() == 2)
+        return translationFromHomology(h[0], h[1], t);
+    t = translationFromHomographies(h, covariances).t;
+    return true;
+}
+
 bool epipoleFromFundamental(const PlanePoints& all, Eigen::Vector3d& t)
 {
     const int total = all.size();

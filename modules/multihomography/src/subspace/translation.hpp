@@ -60,6 +60,12 @@ value. Exact for noise-free homographies. Returns false when H_1 is singular or 
 the identity to working precision (the two planes coincide). */
 bool translationFromHomology(const Vector9d& h1, const Vector9d& h2, Eigen::Vector3d& t);
 
+/** t from the caller's homographies (REFINE_HOMOGRAPHIES_START_INITIAL and INIT_INITIAL), exact
+for the true ones: translationFromHomographies for n >= 3 (the covariances only rank the planes
+for M), translationFromHomology for n = 2. False when n = 2 and the homology has no t. */
+bool translationFromInitial(const std::vector<Vector9d>& h,
+                            const std::vector<Matrix9d>& covariances, Eigen::Vector3d& t);
+
 /** The epipole in view 2, t ~ e' with e'^T F = 0, from the fundamental matrix F of all
 correspondences by the 8-point algorithm with rank-2 enforcement (points already jointly
 normalized, so this is the normalized 8-point algorithm). Returns false with fewer than 8 points
