@@ -14,7 +14,12 @@ REPO_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD_DIR="${REPO_ROOT}/build/sanitize"
 source "${REPO_ROOT}/scripts/standalone_env.sh"
 
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0${ASAN_OPTIONS:+:${ASAN_OPTIONS}}"
+# intercept_tls_get_addr=0: up to GCC 13 the runtime's __tls_get_addr interceptor takes a
+# dynamic TLS block whose address is 16 mod 4096 for glibc 2.19's layout and records a bogus
+# range, and LeakSanitizer's tracer then dies scanning it at exit ("Tracer caught signal 11",
+# google/sanitizers#1322). Whether it happens depends on where malloc puts the block: at stop 39
+# it hit test_fuzz_corpus's validation target in every run, the test itself passing.
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:intercept_tls_get_addr=0${ASAN_OPTIONS:+:${ASAN_OPTIONS}}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:${UBSAN_OPTIONS}}"
 if [[ -f "${REPO_ROOT}/test/lsan.supp" ]]; then
     export LSAN_OPTIONS="suppressions=${REPO_ROOT}/test/lsan.supp${LSAN_OPTIONS:+:${LSAN_OPTIONS}}"
