@@ -236,7 +236,7 @@ int main(int argc, char** argv)
     CommandLineParser parser(argc, argv,
                              "{scenes|100|scenes per cell}{sigmas|1,2.5|noise levels (px)}"
                              "{ratios|1,5|noise ratios r of the third plane}"
-                             "{planes|3|planes per scene (the third, of 2 the second, is the noisy one)}"
+                             "{planes|3|planes per scene (the third is the noisy one; of 2, the second)}"
                              "{transparent||no plane hides another (for more than ~6 planes)}"
                              "{merton||Sect. 5.1.2: purified Merton College I (its merton1.yml)}"
                              "{noisy-plane|5|with --merton: the noisier plane (1-based)}"

@@ -227,7 +227,8 @@ TEST(MultiHomography_TranslationPairs, homology_of_two_true_homographies_gives_t
     double worst = 0;
     for (int seed = 0; seed < 20; seed++)
     {
-        const multihomography::SyntheticScene sc = multihomography::generateSyntheticScene(sp, seed);
+        const multihomography::SyntheticScene sc =
+            multihomography::generateSyntheticScene(sp, seed);
         const Eigen::Vector3d truth(sc.t.at<double>(0), sc.t.at<double>(1), sc.t.at<double>(2));
         for (int order = 0; order < 2; order++)
         {

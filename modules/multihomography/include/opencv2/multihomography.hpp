@@ -110,9 +110,10 @@ enum RefineHomographiesInitialization
     //! REFINE_HOMOGRAPHIES_INIT_SPREAD).
     REFINE_HOMOGRAPHIES_INIT_BOTH = 3,
     //! \f$t\f$ from the caller's `initialHomographies` (the null space of their \f$M\f$; for
-    //! \f$n = 2\f$ the fixed point of their homology \f$H_2 H_1^{-1}\f$). Meant for studies with the ground truth (Sect. 5.1.3 of
-    //! @cite ChenSuter2009: the minimum of (8) reached from the true \f$t\f$ stands for the
-    //! global one); combined with the other bits, the lowest objective (8) wins.
+    //! \f$n = 2\f$ the fixed point of their homology \f$H_2 H_1^{-1}\f$). Meant for studies
+    //! with the ground truth (Sect. 5.1.3 of @cite ChenSuter2009: the minimum of (8) reached
+    //! from the true \f$t\f$ stands for the global one); combined with the other bits, the
+    //! lowest objective (8) wins.
     REFINE_HOMOGRAPHIES_INIT_INITIAL = 4,
     //! Added to the others (on by default): when the lowest objective (8) they reach is above
     //! the 0.9 quantile of \f$\chi^2_{5n-7}\f$ (improbable at the global minimum), 3 more starts

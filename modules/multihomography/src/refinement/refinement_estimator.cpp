@@ -87,8 +87,8 @@ CameraMatrices readCameraMatrices(const RefineHomographiesParams& params)
 // only rank the planes for M), in the joint frame. The caller's homographies: t from their M,
 // or for two planes from their homology (exact for the truth). The DLT: t from their M and from
 // the epipole, both refined (nearly parallel planes make M unreliable, and a start from it
-// alone then often ends in a poor minimum). Empty when n < 3, the homology (of the caller's) fails and the epipole is
-// undetermined.
+// alone then often ends in a poor minimum). Empty when n < 3, the caller's homology fails and
+// the epipole is undetermined.
 std::vector<MotionModel> homographyStarts(const JointFrame& joint, const MethodResult& dlt,
                                           const std::vector<Eigen::Matrix3d>& initialHomographies,
                                           const RefineHomographiesParams& params)
