@@ -178,9 +178,24 @@ MethodResult estimateDltMethod(const std::vector<PlaneDlt>& dlts)
     return r;
 }
 
-const char* const kNoEpipoleForTwoPlanes =
-    "srcPoints, dstPoints: with 2 planes the translation comes from the fundamental matrix, "
-    "which these points do not determine (expected at least 8 points not all on one plane)";
+void raiseNoTranslationForTwoPlanes(bool epipoleTried, bool initialTried)
+{
+    if (epipoleTried && initialTried)
+        CV_Error(Error::StsBadArg,
+                 "srcPoints, dstPoints, initialHomographies: with 2 planes the translation comes "
+                 "from the fundamental matrix or from the homology H2 H1^-1 of the initial "
+                 "homographies, and neither is determined (expected at least 8 points not all on "
+                 "one plane, or two distinct initial homographies)");
+    if (initialTried)
+        CV_Error(Error::StsBadArg,
+                 "initialHomographies: with 2 planes and REFINE_HOMOGRAPHIES_INIT_INITIAL alone "
+                 "the translation comes from the homology H2 H1^-1 of the initial homographies, "
+                 "which these do not determine (expected two distinct homographies)");
+    CV_Error(Error::StsBadArg,
+             "srcPoints, dstPoints: with 2 planes the translation comes from the fundamental "
+             "matrix, which these points do not determine (expected at least 8 points not all on "
+             "one plane)");
+}
 
 Eigen::Vector3d reportedTranslation(const Eigen::Vector3d& tPixel)
 {

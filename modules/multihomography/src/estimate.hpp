@@ -175,8 +175,9 @@ double refineWithoutCovariances(InputArrayOfArrays srcPoints, InputArrayOfArrays
                                 RefineHomographiesReport& report,
                                 const RefineHomographiesParams& params);
 
-//! The error when 2 planes give no fundamental matrix, so no translation.
-extern const char* const kNoEpipoleForTwoPlanes;
+//! The error when 2 planes give no translation: neither the fundamental matrix of the points
+//! (if it was tried) nor the homology of the caller's homographies (if it was tried).
+[[noreturn]] void raiseNoTranslationForTwoPlanes(bool epipoleTried, bool initialTried);
 
 }}} // namespace cv::multihomography::detail
 

@@ -488,6 +488,37 @@ TEST(MultiHomography_BadInput, initial_homographies)
     EXPECT_REJECTED(run(sc.srcPoints, sc.dstPoints, p, noArray(), bad), "initialHomographies[2]");
 }
 
+// Two planes and no translation to start from: the message names what was tried. With
+// INIT_INITIAL alone, SUBSPACE takes t from the homology of the caller's homographies, which
+// two equal ones do not have; BUNDLE from them also tries the fundamental matrix, which points
+// of one plane do not determine.
+TEST(MultiHomography_BadInput, two_planes_without_a_translation)
+{
+    const SyntheticScene sc = scene(1, 2);
+    const std::vector<Mat> same(2, sc.homographies[0]);
+    RefineHomographiesParams p;
+    p.initialization = REFINE_HOMOGRAPHIES_INIT_INITIAL;
+    EXPECT_REJECTED(run(sc.srcPoints, sc.dstPoints, p, noArray(), same), "initialHomographies");
+    EXPECT_NE(errorMessage([&]() { run(sc.srcPoints, sc.dstPoints, p, noArray(), same); })
+                  .find("homology"),
+              std::string::npos);
+    // ... and it runs from the true, distinct homographies.
+    EXPECT_NO_THROW(run(sc.srcPoints, sc.dstPoints, p, noArray(), sc.homographies));
+
+    // Both point sets from plane 0 (noise-free): equal homographies and no fundamental matrix.
+    const Mat& s0 = sc.cleanSrc[0];
+    const Mat& d0 = sc.cleanDst[0];
+    const int half = s0.rows / 2;
+    const std::vector<Mat> src = {s0.rowRange(0, half), s0.rowRange(half, s0.rows)};
+    const std::vector<Mat> dst = {d0.rowRange(0, half), d0.rowRange(half, d0.rows)};
+    RefineHomographiesParams b = withMethod(REFINE_HOMOGRAPHIES_BUNDLE);
+    b.refinementStart = REFINE_HOMOGRAPHIES_START_INITIAL;
+    EXPECT_REJECTED(run(src, dst, b, noArray(), same), "srcPoints, dstPoints, initialHomographies");
+    b.refinementStart = REFINE_HOMOGRAPHIES_START_DLT;
+    EXPECT_REJECTED(run(src, dst, b), "srcPoints, dstPoints");
+    EXPECT_EQ(std::string::npos, errorMessage([&]() { run(src, dst, b); }).find("homology"));
+}
+
 // The singularity test of the initial homographies must not depend on their arbitrary scale:
 // a homography is defined up to a factor, so 2^k H is as valid as H and selects the same
 // inliers. k is chosen so that |det(2^k H)| is just below 1e-301, still a normal double (the

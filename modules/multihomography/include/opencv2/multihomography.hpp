@@ -405,8 +405,10 @@ The objective can have several minima (Sect. 5.1.3 of @cite ChenSuter2009): on t
 protocol at \f$\sigma = 1\f$, BUNDLE from SUBSPACE and BUNDLE from the ground truth end in the same
 minimum in about 92 % of the scenes.
 
-Two planes are supported through the epipole initialization alone; the DLT method works for any
-number of planes, RANK4 needs at least 5.
+With two planes the translation comes from the epipole of the points (INIT_EPIPOLE) or from the
+homology \f$H_2 H_1^{-1}\f$ of the caller's homographies (INIT_INITIAL, START_INITIAL); when
+neither is determined, cv::Exception names the arguments. The DLT method works for any number of
+planes, RANK4 needs at least 5.
 
 @note Invalid input (unequal numbers of point sets, fewer than 4 points in a plane, NaN/Inf
 coordinates, degenerate point sets, wrong types or shapes, an unknown method) raises

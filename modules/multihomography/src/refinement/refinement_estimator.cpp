@@ -164,7 +164,8 @@ Starts refinementStarts(const std::vector<PlanePoints>& pixelPlanes,
     s.base.frame = s.joint.f;
     s.motions = homographyStarts(s.joint, s.base, initialHomographies, params);
     if (s.motions.empty())
-        CV_Error(Error::StsBadArg, kNoEpipoleForTwoPlanes);
+        raiseNoTranslationForTwoPlanes(
+            true, params.refinementStart == REFINE_HOMOGRAPHIES_START_INITIAL);
     return s;
 }
 

@@ -104,7 +104,9 @@ CoreOutcome solveCore(const std::vector<Vector9d>& h, const std::vector<Matrix9d
     if (initialT)
         starts.push_back(std::make_pair((int)REFINE_HOMOGRAPHIES_INIT_INITIAL, *initialT));
     if (starts.empty())
-        CV_Error(Error::StsBadArg, kNoEpipoleForTwoPlanes);
+        raiseNoTranslationForTwoPlanes(
+            (params.initialization & REFINE_HOMOGRAPHIES_INIT_EPIPOLE) != 0,
+            (params.initialization & REFINE_HOMOGRAPHIES_INIT_INITIAL) != 0);
 
     const TermCriteria& c = params.criteria;
     const int maxIt = (c.type & TermCriteria::COUNT) ? c.maxCount : 10000;
