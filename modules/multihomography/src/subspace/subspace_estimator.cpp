@@ -40,6 +40,8 @@ JointProblem jointProblem(const std::vector<PlanePoints>& pixelPlanes,
     p.weight.resize(n);
     for (int i = 0; i < n; i++)
     {
+        p.toJoint.push_back(frameChange(dlts[i].frame, p.f));
+        p.toOwn.push_back(frameChange(p.f, dlts[i].frame));
         const HomographyEstimate own =
             dltEstimate(dlts[i].points, dlts[i].dlt, dlts[i].frame, p.nl.weightSigma[i]);
         const HomographyEstimate e = inFrame(own, dlts[i].frame, p.f);
@@ -53,8 +55,8 @@ JointProblem jointProblem(const std::vector<PlanePoints>& pixelPlanes,
         // determined the two differ wildly: a 10-point plane of Merton College I whose own-frame
         // term at the truth is 8 had 17 000 in the joint frame (its DLT 80 degrees from the truth
         // there), and dragged (8) 20 degrees off the true translation (doc/method.md, Step 6).
-        const Matrix9d K = frameChange(dlts[i].frame, p.f);
-        const Matrix9d Kinv = frameChange(p.f, dlts[i].frame);
+        const Matrix9d& K = p.toJoint[i];
+        const Matrix9d& Kinv = p.toOwn[i];
         const double scale = (K * own.h).norm();
         const Matrix9d Wown = columnWeight(own.h, own.covariance).W;
         p.weight[i].W = (scale * scale) * Kinv.transpose() * Wown * Kinv;
@@ -179,7 +181,6 @@ struct SubspaceFit
 {
     CoreOutcome core;
     Matrix94d U;
-    std::vector<Matrix9d> toOwn, toJoint;  // frameChange from the joint frame to each plane's, back
     std::vector<Eigen::MatrixXd> Uown;  // U in each plane's own frame
     std::vector<Eigen::VectorXd> x;     // each plane's homography in the subspace: h = U x
     std::vector<NullVector> sub;        // the constrained DLT of each plane (no transfer step)
@@ -198,7 +199,7 @@ void constrainPlanes(SubspaceFit& fit, const JointProblem& p, const std::vector<
     for (size_t i = 0; i < dlts.size(); i++)
     {
         const PlaneDlt& d = dlts[i];
-        fit.Uown[i] = Matrix94d(fit.toOwn[i].lazyProduct(fit.U));
+        fit.Uown[i] = Matrix94d(p.toOwn[i].lazyProduct(fit.U));
         if (fit.transferred)
         {
             fit.x[i] = (fit.U.transpose() * modelColumn(fit.core.model, (int)i)).normalized();
@@ -249,8 +250,8 @@ void transferStep(SubspaceFit& fit, const JointProblem& p, const std::vector<Pla
                 return;
             // To the joint frame: h = K h_own / |K h_own| moves by (I - h h^T) K / |K h_own|,
             // so the information there is |K h_own|^2 K^-T N K^-1 (N h_own = 0).
-            const Matrix9d& K = fit.toJoint[i];
-            const Matrix9d& Kinv = fit.toOwn[i];
+            const Matrix9d& K = p.toJoint[i];
+            const Matrix9d& Kinv = p.toOwn[i];
             const double scale = (K * fit.hOwn[i].normalized()).norm();
             h[i] = (K * lt.target).normalized();
             // The sign of the model's column, from which the minimization starts.
@@ -305,11 +306,6 @@ SubspaceFit fitSubspace(const JointProblem& p, const std::vector<PlaneDlt>& dlts
             hInit[i] =
                 vecRowMajor(p.f.Tp * initialHomographies[i] * p.f.T.inverse()).normalized();
         haveInitialT = translationFromInitial(hInit, cov, initialT);
-    }
-    for (int i = 0; i < n; i++)
-    {
-        fit.toOwn.push_back(frameChange(p.f, dlts[i].frame));
-        fit.toJoint.push_back(frameChange(dlts[i].frame, p.f));
     }
     fit.Uown.resize(n);
     fit.sub.resize(n);

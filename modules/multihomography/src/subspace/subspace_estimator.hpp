@@ -29,6 +29,7 @@ struct JointProblem : JointFrame
     std::vector<Vector9d> h;    // in f, unit norm
     std::vector<Matrix9d> cov;
     std::vector<ColumnWeight> weight;  // the column weights of (8), from each plane's own frame
+    std::vector<Matrix9d> toJoint, toOwn;  // frameChange from each plane's own frame to f, back
 };
 JointProblem jointProblem(const std::vector<PlanePoints>& pixelPlanes,
                           const std::vector<PlaneDlt>& dlts);
