@@ -288,6 +288,19 @@ TEST(MultiHomography_Covariance, matches_monte_carlo_with_a_small_far_plane)
         expectConsistent("with a small far plane, sigma 1", scene, m, 300, 0.10, 3, 0.25);
 }
 
+// The small far plane's excess is of second order: it follows sigma over the plane's extent and
+// vanishes with it. Measured for BUNDLE over 1000 draws (scratch harness, stop 40): 8.46, 8.81,
+// 9.51 and 9.96 at sigma 0.25, 0.5, 1 and 2 px; at sigma 1 with the plane 25, 100 and 200 px
+// across, 9.98, 8.80 and 8.45. SUBSPACE and ML give the same to 0.05. At sigma 0.25 every plane
+// is within 10 %, which a covariance missing a first-order term (the motion's, as before issue
+// 17) would not be.
+TEST(MultiHomography_Covariance, small_far_plane_within_ten_percent_at_low_noise)
+{
+    const SyntheticScene scene = distinctPlanes(0.25, 40, true, 5);
+    for (int m : {REFINE_HOMOGRAPHIES_SUBSPACE, REFINE_HOMOGRAPHIES_BUNDLE})
+        expectConsistent("with a small far plane, sigma 0.25", scene, m, 1000, 0.10);
+}
+
 // RANK4 on five distinct planes: its covariance, the DLTs' carried through the projection, is
 // of rank 8 and matches (measured 8.06-8.78 over 1000 draws; 300 draws gave 9.03 on plane 0);
 // BUNDLE's on the same scene too (8.28-8.62).
