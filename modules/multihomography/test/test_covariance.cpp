@@ -259,7 +259,7 @@ TEST(MultiHomography_Covariance, zero_or_finite_where_a_plane_is_fitted_exactly)
     }
 }
 
-// sigma 1, 40 points per plane, 400 draws: measured 8.16-8.48 per plane for every method
+// sigma 1, 40 points per plane, 1000 draws: measured 8.15-8.36 per plane for every method
 // (8 x 72 / 70 = 8.23 is expected from the estimated noise level's 72 degrees of freedom).
 // Before the motion's uncertainty was included (rank 3, given the subspace) half the error
 // lay outside the covariance's range.
@@ -267,33 +267,35 @@ TEST(MultiHomography_Covariance, matches_monte_carlo_on_distinct_planes)
 {
     const SyntheticScene scene = distinctPlanes(1.0, 40, false, 5);
     for (int m : kMethods)
-        expectConsistent("distinct planes, sigma 1", scene, m, 400, 0.10);
+        expectConsistent("distinct planes, sigma 1", scene, m, 1000, 0.10);
 }
 
-// sigma 2.5: measured 8.5-8.8 per plane for the joint methods (300 draws).
+// sigma 2.5: measured 8.30-8.61 per plane for the joint methods (1000 draws; 300 gave up to
+// 8.80).
 TEST(MultiHomography_Covariance, matches_monte_carlo_at_strong_noise)
 {
     const SyntheticScene scene = distinctPlanes(2.5, 40, false, 5);
     for (int m : {REFINE_HOMOGRAPHIES_SUBSPACE, REFINE_HOMOGRAPHIES_BUNDLE})
-        expectConsistent("distinct planes, sigma 2.5", scene, m, 300, 0.15);
+        expectConsistent("distinct planes, sigma 2.5", scene, m, 1000, 0.10);
 }
 
 // A small far plane (about 50 pixels across): its own DLT's covariance is far off (NEES 16 at
 // sigma 1: the plane's perspective is nonlinear at that size); with the shared motion
-// BUNDLE's and ML's are within 25 % (measured 9.5-9.7), the large planes' within 10 %.
+// BUNDLE's and ML's are within 25 % (measured 9.51 and 9.37, 1000 draws), the large planes'
+// within 10 %.
 TEST(MultiHomography_Covariance, matches_monte_carlo_with_a_small_far_plane)
 {
     const SyntheticScene scene = distinctPlanes(1.0, 40, true, 5);
     for (int m : {REFINE_HOMOGRAPHIES_BUNDLE, REFINE_HOMOGRAPHIES_ML})
-        expectConsistent("with a small far plane, sigma 1", scene, m, 300, 0.10, 3, 0.25);
+        expectConsistent("with a small far plane, sigma 1", scene, m, 1000, 0.10, 3, 0.25);
 }
 
 // The small far plane's excess is of second order: it follows sigma over the plane's extent and
 // vanishes with it. Measured for BUNDLE over 1000 draws (scratch harness, stop 40): 8.46, 8.81,
 // 9.51 and 9.96 at sigma 0.25, 0.5, 1 and 2 px; at sigma 1 with the plane 25, 100 and 200 px
-// across, 9.98, 8.80 and 8.45. SUBSPACE and ML give the same to 0.05. At sigma 0.25 every plane
-// is within 10 %, which a covariance missing a first-order term (the motion's, as before issue
-// 17) would not be.
+// across, 9.98, 8.80 and 8.45. SUBSPACE gives the same to 0.05 (ML: 0.14 less at 1 px). At
+// sigma 0.25 every plane is within 10 %, which a covariance missing a first-order term (the
+// motion's, as before issue 17) would not be.
 TEST(MultiHomography_Covariance, small_far_plane_within_ten_percent_at_low_noise)
 {
     const SyntheticScene scene = distinctPlanes(0.25, 40, true, 5);
@@ -303,17 +305,18 @@ TEST(MultiHomography_Covariance, small_far_plane_within_ten_percent_at_low_noise
 
 // RANK4 on five distinct planes: its covariance, the DLTs' carried through the projection, is
 // of rank 8 and matches (measured 8.06-8.78 over 1000 draws; 300 draws gave 9.03 on plane 0);
-// BUNDLE's on the same scene too (8.28-8.62).
+// BUNDLE's on the same scene too (8.26-8.44, 1000 draws).
 TEST(MultiHomography_Covariance, matches_monte_carlo_on_five_planes)
 {
     const SyntheticScene scene = distinctPlanes(1.0, 40, false, 5, true);
     expectConsistent("five distinct planes, sigma 1", scene, REFINE_HOMOGRAPHIES_RANK4, 1000,
                      0.10);
-    expectConsistent("five distinct planes, sigma 1", scene, REFINE_HOMOGRAPHIES_BUNDLE, 300, 0.10);
+    expectConsistent("five distinct planes, sigma 1", scene, REFINE_HOMOGRAPHIES_BUNDLE, 1000,
+                     0.10);
 }
 
-// Two planes: t from the epipole only (measured 8.39 and 9.12 for BUNDLE, 300 draws; the
-// stacked errors 14.15 against rank 13).
+// Two planes: t from the epipole only (measured 8.43 and 8.38 for BUNDLE, 1000 draws; the
+// stacked errors 13.68 against rank 13; 300 draws gave 9.12 on the second plane).
 TEST(MultiHomography_Covariance, matches_monte_carlo_on_two_planes)
 {
     SyntheticScene scene = distinctPlanes(1.0, 40, false, 5);
@@ -322,7 +325,7 @@ TEST(MultiHomography_Covariance, matches_monte_carlo_on_two_planes)
         v->resize(2);
     scene.sigmas.resize(2);
     for (int m : {REFINE_HOMOGRAPHIES_SUBSPACE, REFINE_HOMOGRAPHIES_BUNDLE})
-        expectConsistent("two planes, sigma 1", scene, m, 300, 0.15);
+        expectConsistent("two planes, sigma 1", scene, m, 1000, 0.10);
 }
 
 // Not run by default (--gtest_also_run_disabled_tests): the paper's protocol (Sect. 5.1.1,
