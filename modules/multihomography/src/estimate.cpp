@@ -156,15 +156,16 @@ double consistencyThreshold()
     return chiSquareQuantile(5.0, kTestLevelZ);
 }
 
-bool inconsistentPlane(double consistency, int dof)
+bool inconsistentPlane(double consistency, int dof, const ConsistencyReference& reference)
 {
-    // 5 F(5, dof) lies above chi^2_5 in the tail: the F tail is needed only above its quantile.
+    // Only a plane above chi^2_5's quantile is tested (with g h <= 5, as without reweighting,
+    // the F quantile lies above it anyway).
     if (!(consistency > consistencyThreshold()))
         return false;
-    if (dof <= 0)
-        return true;
     const double level = 0.5 * std::erfc(kTestLevelZ / std::sqrt(2.0));  // 0.001
-    return fisherUpperTail(consistency / 5.0, 5.0, dof) < level;
+    const double h = reference.dof;
+    return fisherUpperTail(consistency / (reference.scale * h), h,
+                           dof > 0 ? dof : std::numeric_limits<double>::infinity()) < level;
 }
 
 MethodResult estimateDltMethod(const std::vector<PlaneDlt>& dlts)

@@ -91,6 +91,25 @@ void sharedMotionCovariances(const std::vector<PlaneDlt>& dlts, const Frame& f,
                              const std::vector<double>& sigmas, const SharedMotion& motion,
                              const std::vector<bool>& shares, Estimates& estimates);
 
+//! The distribution of a plane's planeConsistency under the model, g chi^2_h: chi^2_5 (g = 1,
+//! h = 5) when the motion is known.
+struct ConsistencyReference
+{
+    double scale = 1.0;
+    double dof = 5.0;
+};
+
+/** The reference of each plane's consistency when the motion was fitted from all planes, plane
+j's information divided by inflation[j] (SUBSPACE's step 8): the plane's own noise and the
+motion's error at its homography h[j] (unit norm, joint frame `f`), to first order and matched in
+mean and variance (Satterthwaite). sigmas never 0. */
+std::vector<ConsistencyReference> consistencyReferences(const std::vector<PlaneDlt>& dlts,
+                                                        const Frame& f,
+                                                        const std::vector<double>& sigmas,
+                                                        const SharedMotion& motion,
+                                                        const std::vector<Vector9d>& h,
+                                                        const std::vector<double>& inflation);
+
 //! Noise-free planes (sigma_i = 0) are weighted as if sigma_i were this fraction of the others'
 //! noise, so that weights and information stay finite.
 const double kRelativeSigmaFloor = 1e-6;
@@ -122,10 +141,12 @@ double planeConsistency(const PlaneDlt& p, const Vector9d& h, double sigma);
 double consistencyThreshold();
 
 //! planeConsistency divides that excess by the plane's estimated sigma^2, itself
-//! sigma^2 chi^2_dof / dof and independent of it, so it is then 5 F(5, dof) (chi^2_5 when dof
-//! is 0). True when it lies above the 0.999 quantile of that distribution: the plane does not
-//! share the motion found and keeps its own DLT.
-bool inconsistentPlane(double consistency, int dof);
+//! sigma^2 chi^2_dof / dof and independent of it. With the excess g chi^2_h (`reference`), it is
+//! then g h F(h, dof) (g chi^2_h when dof is 0). True when it lies above both
+//! consistencyThreshold and the 0.999 quantile of that distribution: the plane does not share
+//! the motion found and keeps its own DLT.
+bool inconsistentPlane(double consistency, int dof,
+                       const ConsistencyReference& reference = ConsistencyReference());
 
 //! What the solver of (8) reports (RefineHomographiesReport::objective and the four fields after
 //! it), with the solution and, for the refinements, the solution from each initialization.

@@ -52,9 +52,63 @@ struct PlaneBlocks
 {
     Eigen::MatrixXd G;
     Eigen::Matrix<double, 9, 3> L;
+    Matrix9d F;
     Eigen::MatrixXd Mgl;         // G^T F L
     Eigen::Matrix3d Dinv;        // (L^T F L)^-1
+    Eigen::MatrixXd B;           // G - L D^-1 Mgl^T
+    Eigen::MatrixXd S;           // B^T F B: the plane's information about the motion
 };
+
+// The motion linearized (see sharedMotionCovariances): its span, the directions of t, and the
+// factorization that gives each plane's coefficients in the span.
+struct MotionLinearization
+{
+    SharedMotion m;
+    Matrix94d Ua;
+    Eigen::Matrix<double, 3, 2> tPerp;
+    Eigen::ColPivHouseholderQR<Matrix94d> spanQr;
+    int k = 0, g = 0;
+
+    explicit MotionLinearization(const SharedMotion& motion) : m(motion)
+    {
+        m.t.normalize();
+        Ua = motionSpan(m);
+        tPerp = complementOf(m.t);
+        k = (int)m.aTangent.cols();
+        g = k + 2;
+        spanQr.compute(Ua);
+    }
+
+    // Plane i at its homography h (unit norm, joint frame f) with noise level sigma.
+    PlaneBlocks blocks(const PlaneDlt& d, const Frame& f, const Vector9d& h, double sigma) const
+    {
+        const Eigen::Vector4d x = spanQr.solve(h);
+        PlaneBlocks b;
+        b.G.resize(9, g);
+        b.G.leftCols(k) = x[0] * m.aTangent;
+        b.G.rightCols(2) = planeBasis(x.tail<3>()) * tPerp;
+        b.L = Ua * complementOf(x.normalized());
+        // The plane's information in the joint frame: h_own = K h, so F = K^T F_own K.
+        const Matrix9d K = frameChange(f, d.frame);
+        const Matrix9d Fown = sampsonInformation(d.points, K * h, d.frame.s(), d.frame.sp());
+        const Matrix9d P = Matrix9d::Identity() - h * h.transpose();
+        b.F = P * (K.transpose() * Fown * K) * P / (sigma * sigma);
+        b.Mgl = b.G.transpose() * b.F * b.L;
+        const Eigen::Matrix3d D = b.L.transpose() * b.F * b.L;
+        b.Dinv = inverseSquareRoot(D);
+        b.Dinv = b.Dinv * b.Dinv.transpose();
+        b.B = b.G - b.L * b.Dinv * b.Mgl.transpose();
+        b.S = b.B.transpose() * b.F * b.B;
+        return b;
+    }
+};
+
+// The pseudo-inverse of a symmetric positive semidefinite S (eigenvalues as inverseSquareRoot).
+Eigen::MatrixXd pseudoInverse(const Eigen::MatrixXd& S)
+{
+    const Eigen::MatrixXd R = inverseSquareRoot(0.5 * (S + S.transpose()));
+    return R * R.transpose();
+}
 
 } // namespace
 
@@ -89,12 +143,8 @@ void sharedMotionCovariances(const std::vector<PlaneDlt>& dlts, const Frame& f,
                              const std::vector<bool>& shares, Estimates& estimates)
 {
     const int n = (int)estimates.size();
-    SharedMotion m = motion;
-    m.t.normalize();
-    const Matrix94d Ua = motionSpan(m);
-    const Eigen::Matrix<double, 3, 2> tPerp = complementOf(m.t);
-    const int k = (int)m.aTangent.cols(), g = k + 2;
-    const Eigen::ColPivHouseholderQR<Matrix94d> spanQr(Ua);
+    const MotionLinearization lin(motion);
+    const int g = lin.g;
     // sigma_i = 0: the plane's points are fitted exactly (noise-free, or no redundancy in any
     // plane). All zero: the covariances are zero, as the DLT's are at sigma = 0. Otherwise the
     // floor of the weights (NoiseLevels::weightSigma) keeps the information finite.
@@ -119,26 +169,9 @@ void sharedMotionCovariances(const std::vector<PlaneDlt>& dlts, const Frame& f,
     {
         if (!shares[i])
             continue;
-        const Vector9d& h = estimates[i].h;
-        const Eigen::Vector4d x = spanQr.solve(h);
-        PlaneBlocks& b = blocks[i];
-        b.G.resize(9, g);
-        b.G.leftCols(k) = x[0] * m.aTangent;
-        b.G.rightCols(2) = planeBasis(x.tail<3>()) * tPerp;
-        b.L = Ua * complementOf(x.normalized());
-        // The plane's information in the joint frame: h_own = K h, so F = K^T F_own K.
-        const PlaneDlt& d = dlts[i];
-        const Matrix9d K = frameChange(f, d.frame);
-        const Matrix9d Fown =
-            sampsonInformation(d.points, K * h, d.frame.s(), d.frame.sp());
-        const Matrix9d P = Matrix9d::Identity() - h * h.transpose();
-        const double sigma = std::max(sigmas[i], kRelativeSigmaFloor * largest);
-        const Matrix9d F = P * (K.transpose() * Fown * K) * P / (sigma * sigma);
-        b.Mgl = b.G.transpose() * F * b.L;
-        const Eigen::Matrix3d D = b.L.transpose() * F * b.L;
-        b.Dinv = inverseSquareRoot(D);
-        b.Dinv = b.Dinv * b.Dinv.transpose();
-        S += b.G.transpose() * F * b.G - b.Mgl * b.Dinv * b.Mgl.transpose();
+        blocks[i] = lin.blocks(dlts[i], f, estimates[i].h,
+                               std::max(sigmas[i], kRelativeSigmaFloor * largest));
+        S += blocks[i].S;
     }
     const Eigen::MatrixXd R = inverseSquareRoot(0.5 * (S + S.transpose()));
     for (int i = 0; i < n; i++)
@@ -151,11 +184,71 @@ void sharedMotionCovariances(const std::vector<PlaneDlt>& dlts, const Frame& f,
         }
         const PlaneBlocks& b = blocks[i];
         const Matrix9d P = Matrix9d::Identity() - e.h * e.h.transpose();
-        const Eigen::MatrixXd B = b.G - b.L * b.Dinv * b.Mgl.transpose();
-        e.shared = P * B * R;
+        e.shared = P * b.B * R;
         const Eigen::Matrix<double, 9, 3> PL = P * b.L;
         e.covariance = e.shared * e.shared.transpose() + PL * b.Dinv * PL.transpose();
     }
+}
+
+/* The same linearization, the planes' information weighted by w_j = 1 / inflation_j as (8) was.
+Plane i's DLT is off its truth by e_i ~ N(0, F_i^+); its misfit to the fitted model is, to first
+order, r_i = Q_i e_i - B_i dtheta_g with Q_i = I - L_i D_i^-1 L_i^T F_i (the plane's own
+unknowns eliminated; Q_i G_i = B_i) and the motion dtheta_g = S_w^-1 sum_j w_j B_j^T F_j e_j,
+S_w = sum_j w_j S_j. So
+
+  cov(r_i) = Q_i F_i^+ Q_i^T - w_i (Q_i P_i B_i S_w^-1 B_i^T + its transpose)
+             + B_i S_w^-1 (sum_j w_j^2 S_j) S_w^-1 B_i^T,   P_i = F_i^+ F_i,
+
+and r_i^T F_i r_i (planeConsistency to first order) is sum_k lambda_k chi^2_1 with lambda the
+eigenvalues of R_i^T cov(r_i) R_i, F_i = R_i R_i^T. With equal weights its 5 nonzero lambda
+are at most 1 (the plane pulls the motion towards itself); a plane weighted down is predicted
+by the others, and the motion's own error adds to its misfit. Satterthwaite's match of the first
+two moments: g chi^2_h, g = sum lambda^2 / sum lambda, h = (sum lambda)^2 / sum lambda^2. */
+std::vector<ConsistencyReference> consistencyReferences(const std::vector<PlaneDlt>& dlts,
+                                                        const Frame& f,
+                                                        const std::vector<double>& sigmas,
+                                                        const SharedMotion& motion,
+                                                        const std::vector<Vector9d>& h,
+                                                        const std::vector<double>& inflation)
+{
+    const int n = (int)dlts.size();
+    const MotionLinearization lin(motion);
+    std::vector<PlaneBlocks> blocks(n);
+    Eigen::MatrixXd Sw = Eigen::MatrixXd::Zero(lin.g, lin.g), T = Sw;
+    for (int i = 0; i < n; i++)
+    {
+        blocks[i] = lin.blocks(dlts[i], f, h[i], sigmas[i]);
+        Sw += blocks[i].S / inflation[i];
+        T += blocks[i].S / (inflation[i] * inflation[i]);
+    }
+    const Eigen::MatrixXd SwInv = pseudoInverse(Sw);
+    const Eigen::MatrixXd motionError = SwInv * T * SwInv;
+    std::vector<ConsistencyReference> refs(n);
+    for (int i = 0; i < n; i++)
+    {
+        const PlaneBlocks& b = blocks[i];
+        const Matrix9d Finv = pseudoInverse(b.F);
+        const Matrix9d Q = Matrix9d::Identity() - b.L * b.Dinv * b.L.transpose() * b.F;
+        const Eigen::MatrixXd cross = Q * (Finv * b.F) * b.B * SwInv * b.B.transpose();
+        const Matrix9d C = Q * Finv * Q.transpose() - (cross + cross.transpose()) / inflation[i] +
+                           b.B * motionError * b.B.transpose();
+        // F_i = R R^T from its eigen-decomposition; the quadratic form's eigenvalues are those
+        // of R^T C R.
+        const Eigen::SelfAdjointEigenSolver<Matrix9d> eigF(0.5 * (b.F + b.F.transpose()));
+        const Matrix9d R = eigF.eigenvectors() *
+                           eigF.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+        const Matrix9d W = R.transpose() * C * R;
+        const Vector9d l =
+            Eigen::SelfAdjointEigenSolver<Matrix9d>(0.5 * (W + W.transpose())).eigenvalues()
+                .cwiseMax(0.0);
+        const double s1 = l.sum(), s2 = l.squaredNorm();
+        if (s1 > 0 && s2 > 0)
+        {
+            refs[i].scale = s2 / s1;
+            refs[i].dof = s1 * s1 / s2;
+        }
+    }
+    return refs;
 }
 
 }}} // namespace cv::multihomography::detail

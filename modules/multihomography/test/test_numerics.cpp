@@ -17,6 +17,7 @@
 #include "subspace/degeneracy.hpp"
 #include "subspace/dlt.hpp"
 #include "subspace/normalization.hpp"
+#include "subspace/subspace_dlt.hpp"
 #include "subspace/transfer_step.hpp"
 #include "subspace/translation.hpp"
 #include "refinement/cost_transfer.hpp"
@@ -767,6 +768,123 @@ TEST(MultiHomography_Numerics, model_test_p_value_matches_monte_carlo)
         EXPECT_LE(at2, 400) << s.m;
         EXPECT_NEAR(0.5, sumP / draws, 0.15) << s.m;
     }
+}
+
+// The reference of planeConsistency (consistencyReferences) against Monte-Carlo, 4 planes at
+// 1 px: with equal weights, each plane's consistency from SUBSPACE on all planes (it pulls the
+// motion towards itself: the references' means add up to 5n - 7); with plane 0 weighted out,
+// plane 0's consistency with the subspace that SUBSPACE finds from the other three (the motion's
+// error then adds to its misfit: mean above 5).
+TEST(MultiHomography_Numerics, consistency_reference_matches_monte_carlo)
+{
+    const int n = 4;
+    const double sigma = 1.0;
+    const CleanScene sc = cleanScene(5, n);
+    std::vector<PlaneDlt> clean(n);
+    for (int i = 0; i < n; i++)
+    {
+        clean[i].frame = sc.frame;
+        clean[i].points = sc.planes[i];
+    }
+    SharedMotion m;
+    m.a = sc.h[0];
+    m.t = sc.t;
+    m.aTangent = tangentOffSubspace(m.a, m.t);
+    const std::vector<double> sigmas(n, sigma);
+    const std::vector<ConsistencyReference> equal =
+        consistencyReferences(clean, sc.frame, sigmas, m, sc.h, std::vector<double>(n, 1.0));
+    std::vector<double> inflation(n, 1.0);
+    inflation[0] = 1e12;
+    const ConsistencyReference out =
+        consistencyReferences(clean, sc.frame, sigmas, m, sc.h, inflation)[0];
+    double sumMeans = 0;
+    for (const ConsistencyReference& r : equal)
+    {
+        EXPECT_GT(r.scale * r.dof, 0.0);
+        EXPECT_LE(r.scale * r.dof, 5.0 + 1e-9);
+        sumMeans += r.scale * r.dof;
+    }
+    EXPECT_NEAR(5.0 * n - 7.0, sumMeans, 1e-6);  // the motion's 7 unknowns
+    EXPECT_GT(out.scale * out.dof, 5.0);
+
+    // Pixels of a plane in the joint frame.
+    const Eigen::Matrix3d Tinv = sc.frame.T.inverse(), TpInv = sc.frame.Tp.inverse();
+    auto toPixels = [&](const PlanePoints& p, cv::Mat& src, cv::Mat& dst) {
+        src.create(p.size(), 2, CV_64F);
+        dst.create(p.size(), 2, CV_64F);
+        for (int j = 0; j < p.size(); j++)
+        {
+            const Eigen::Vector3d a = Tinv * p.src.col(j).homogeneous();
+            const Eigen::Vector3d b = TpInv * p.dst.col(j).homogeneous();
+            src.at<double>(j, 0) = a[0] / a[2];
+            src.at<double>(j, 1) = a[1] / a[2];
+            dst.at<double>(j, 0) = b[0] / b[2];
+            dst.at<double>(j, 1) = b[1] / b[2];
+        }
+    };
+    std::mt19937 rng(17);
+    const int draws = 1000;
+    std::vector<double> mean(n, 0.0), meanSq(n, 0.0);
+    double outMean = 0, outSq = 0;
+    int used = 0;
+    for (int k = 0; k < draws; k++)
+    {
+        std::vector<cv::Mat> src(n), dst(n);
+        std::vector<PlanePoints> noisy(n);
+        for (int i = 0; i < n; i++)
+        {
+            noisy[i] = noisyPlane(sc, i, sigma, rng);
+            toPixels(noisy[i], src[i], dst[i]);
+        }
+        cv::RefineHomographiesParams params;
+        cv::RefineHomographiesReport all, others;
+        std::vector<cv::Mat> H;
+        cv::refineHomographies(src, dst, H, all, params);
+        const std::vector<cv::Mat> src3(src.begin() + 1, src.end()), dst3(dst.begin() + 1,
+                                                                          dst.end());
+        cv::refineHomographies(src3, dst3, H, others, params);
+        if (all.status != cv::REFINE_HOMOGRAPHIES_OK || others.status != cv::REFINE_HOMOGRAPHIES_OK)
+            continue;  // reweighted or one homography: not the equal-weight fit
+        used++;
+        // Each plane's consistency at the true sigma (the report divides by its estimate).
+        for (int i = 0; i < n; i++)
+        {
+            const double c = all.planeConsistency[i] * all.sigmas[i] * all.sigmas[i] /
+                             (sigma * sigma);
+            mean[i] += c;
+            meanSq[i] += c * c;
+        }
+        // Plane 0 against the subspace of the others, as SUBSPACE constrains a plane (15)-(16).
+        Frame rf;
+        cv::cv2eigen(others.normalization[0], rf.T);
+        cv::cv2eigen(others.normalization[1], rf.Tp);
+        Eigen::MatrixXd U;
+        cv::cv2eigen(others.subspace, U);
+        const PlaneDlt d0 = perPlaneDlt({toPlane(src[0], dst[0])})[0];
+        const Eigen::MatrixXd Uown = frameChange(rf, d0.frame) * U;
+        const Vector9d h0 = Uown * subspaceConstrainedDlt(d0.points, Uown).x;
+        const double c0 = planeConsistency(d0, h0, sigma);
+        outMean += c0;
+        outSq += c0 * c0;
+    }
+    ASSERT_GT(used, draws * 9 / 10);
+    for (int i = 0; i < n; i++)
+    {
+        mean[i] /= used;
+        const double var = meanSq[i] / used - mean[i] * mean[i];
+        const double expected = equal[i].scale * equal[i].dof;
+        std::printf("[numerics] plane %d, equal weights: consistency mean %.3f (reference %.3f), "
+                    "variance %.2f (%.2f)\n", i, mean[i], expected, var,
+                    2 * equal[i].scale * expected);
+        EXPECT_NEAR(expected, mean[i], 0.1 * expected + 0.1) << i;
+    }
+    outMean /= used;
+    const double outVar = outSq / used - outMean * outMean;
+    std::printf("[numerics] plane 0 against the other planes' subspace: mean %.3f (reference "
+                "%.3f), variance %.2f (%.2f), %d draws\n", outMean, out.scale * out.dof, outVar,
+                2 * out.scale * out.scale * out.dof, used);
+    EXPECT_NEAR(out.scale * out.dof, outMean, 0.1 * out.scale * out.dof);
+    EXPECT_NEAR(2 * out.scale * out.scale * out.dof, outVar, 0.25 * outVar);
 }
 
 } // namespace

@@ -154,10 +154,11 @@ enum RefineHomographiesStatus
     //! covariances were inflated by the excess and (8) solved again.
     REFINE_HOMOGRAPHIES_PLANES_REWEIGHTED = 16,
     //! After the reweighting, some plane still fitted the subspace far worse than its noise
-    //! allows (planeConsistency above the 0.999 quantile of 5 F(5, nu), nu the degrees of
-    //! freedom of the plane's estimated sigma, 2p - 8 for p points), or its constrained
-    //! homography was singular: that plane received its own normalized DLT homography (not
-    //! raised by BUNDLE and ML, which refine every plane).
+    //! and the motion's error allow (planeConsistency above the 0.999 quantile of chi^2_5 and
+    //! of its first-order distribution, an F with nu = 2p - 8 denominator degrees of freedom for
+    //! p points), or the motion found from the other planes predicts it worse than its DLT
+    //! (doc/method.md, step 8), or its constrained homography was singular: that plane received
+    //! its own normalized DLT homography (not raised by BUNDLE and ML, which refine every plane).
     REFINE_HOMOGRAPHIES_INCONSISTENT_PLANE = 32,
     //! The BUNDLE or ML refinement stopped at refinementCriteria.maxCount before meeting
     //! refinementCriteria.epsilon, or could not evaluate its start (a point mapped to infinity;

@@ -186,6 +186,7 @@ struct SubspaceFit
     std::vector<NullVector> sub;        // the constrained DLT of each plane (no transfer step)
     std::vector<Vector9d> hOwn;         // the constrained homographies in the planes' frames
     std::vector<double> consistency;
+    std::vector<double> inflation;      // each plane's covariance scaled by step 8
     bool transferred = false;           // x from the transfer step, not the constrained DLT
     int status = REFINE_HOMOGRAPHIES_OK;
 };
@@ -313,7 +314,8 @@ SubspaceFit fitSubspace(const JointProblem& p, const std::vector<PlaneDlt>& dlts
     fit.hOwn.resize(n);
     fit.consistency.assign(n, 0.0);
     std::vector<ColumnWeight> w(n);
-    std::vector<double> inflation(n, 1.0);
+    std::vector<double>& inflation = fit.inflation;
+    inflation.assign(n, 1.0);
     for (int i = 0; i < n; i++)
         w[i] = params.weighted ? p.weight[i] : identityWeight();
     for (int round = 0;; round++)
@@ -344,8 +346,10 @@ SubspaceFit fitSubspace(const JointProblem& p, const std::vector<PlaneDlt>& dlts
 
 // Step 8 and what the report shows of SUBSPACE: each plane's constrained homography with its
 // covariance, or its own DLT when it does not share the motion found.
+const double kDltEquivalentMisfit = 10.0;
+
 MethodResult subspaceResult(const JointProblem& p, const std::vector<PlaneDlt>& dlts,
-                            const SubspaceFit& fit, JointOutput output)
+                            const SubspaceFit& fit, JointOutput output, bool weighted)
 {
     const int n = (int)p.h.size();
     MethodResult r;
@@ -362,6 +366,25 @@ MethodResult subspaceResult(const JointProblem& p, const std::vector<PlaneDlt>& 
         return r;
     r.estimates.resize(n);
     std::vector<bool> shares(n);
+    SharedMotion m;
+    m.a = fit.U.col(0);
+    m.t = fit.core.model.t;
+    m.aTangent = tangentOffSubspace(m.a, m.t);
+    // After a reweighting each plane is tested against its misfit's distribution given how (8)
+    // weighed it (consistencyReferences, g chi^2_h). Once a plane is weighted down the motion
+    // comes from the others, and their error adds to its misfit. Its constrained homography
+    // is then off by its own noise in the subspace's 3 directions plus that error: about
+    // g h - 2 in the metric of its information, against the DLT's 8. So it keeps the joint
+    // estimate only while g h < kDltEquivalentMisfit = 10. Unweighted (8) keeps chi^2_5.
+    std::vector<ConsistencyReference> refs(n);
+    const double worst = *std::max_element(fit.consistency.begin(), fit.consistency.end());
+    if (weighted && worst > consistencyThreshold())
+    {
+        std::vector<Vector9d> h(n);
+        for (int i = 0; i < n; i++)
+            h[i] = (fit.U * fit.x[i]).normalized();
+        refs = consistencyReferences(dlts, p.f, p.nl.weightSigma, m, h, fit.inflation);
+    }
     for (int i = 0; i < n; i++)
     {
         const PlaneDlt& d = dlts[i];
@@ -370,7 +393,9 @@ MethodResult subspaceResult(const JointProblem& p, const std::vector<PlaneDlt>& 
         // found: it keeps its own DLT, and the status says so.
         const Eigen::Vector3d sv =
             Eigen::JacobiSVD<Eigen::Matrix3d>(unvecRowMajor(fit.hOwn[i])).singularValues();
-        shares[i] = sv[2] > 1e-3 * sv[0] && !inconsistentPlane(fit.consistency[i], p.nl.dof[i]);
+        shares[i] = sv[2] > 1e-3 * sv[0] &&
+                    !inconsistentPlane(fit.consistency[i], p.nl.dof[i], refs[i]) &&
+                    refs[i].scale * refs[i].dof < kDltEquivalentMisfit;
         if (!shares[i])
         {
             r.status |= REFINE_HOMOGRAPHIES_INCONSISTENT_PLANE;
@@ -383,10 +408,6 @@ MethodResult subspaceResult(const JointProblem& p, const std::vector<PlaneDlt>& 
     }
     if (output == JointOutput::COVARIANCES)
     {
-        SharedMotion m;
-        m.a = fit.U.col(0);
-        m.t = fit.core.model.t;
-        m.aTangent = tangentOffSubspace(m.a, m.t);
         sharedMotionCovariances(dlts, p.f, p.nl.sigma, m, shares, r.estimates);
     }
     for (HomographyEstimate& e : r.estimates)
@@ -445,7 +466,7 @@ JointEstimate estimateJointly(const JointProblem& p, const std::vector<PlaneDlt>
     if (singleCandidate && single.keptAgainstSharedMotion(fit.consistency))
         return singleResult(p, single);
     JointEstimate j;
-    j.result = subspaceResult(p, dlts, fit, output);
+    j.result = subspaceResult(p, dlts, fit, output, params.weighted);
     return j;
 }
 
