@@ -14,7 +14,11 @@ namespace cv { namespace multihomography { namespace detail {
 
 HomographyEstimate inFrame(const HomographyEstimate& e, const Frame& from, const Frame& to)
 {
-    const Matrix9d K = frameChange(from, to);
+    return inFrame(e, frameChange(from, to));
+}
+
+HomographyEstimate inFrame(const HomographyEstimate& e, const Matrix9d& K)
+{
     const Vector9d g = K * e.h;
     const double n = g.norm();
     HomographyEstimate out;

@@ -33,6 +33,9 @@ typedef std::vector<HomographyEstimate> Estimates;
 //! The same homography in another frame, renormalized to unit norm, covariance carried along.
 HomographyEstimate inFrame(const HomographyEstimate& e, const Frame& from, const Frame& to);
 
+//! inFrame with the frame change K = frameChange(from, to) already made.
+HomographyEstimate inFrame(const HomographyEstimate& e, const Matrix9d& K);
+
 //! One plane's normalized DLT in the plane's own frame, where it is well conditioned (in the
 //! joint frame a small plane occupies a corner and its DLT degrades), with its Sampson error.
 struct PlaneDlt

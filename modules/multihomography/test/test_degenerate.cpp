@@ -217,6 +217,38 @@ TEST(MultiHomography_Degenerate, plane_through_a_camera_centre)
     EXPECT_LT(s.error[REFINE_HOMOGRAPHIES_BUNDLE], 0.2 * s.error[REFINE_HOMOGRAPHIES_DLT]);
 }
 
+// A noisy plane barely determined by its points (Sect. 5.1.1, 4 planes, sigma 1.5, r 5, seed 27:
+// its DLT is 16 820 px off) is weighted down by step 8. The first-order reference of its
+// consistency (consistencyReferences) means nothing there and is not used: the plane keeps the
+// constrained homography (80 px), as before that reference. With it, the motion seemed to predict
+// the plane worse than its DLT, and the DLT came back.
+TEST(MultiHomography_Degenerate, undetermined_plane_keeps_the_chi_square_fallback)
+{
+    cv::multihomography::SyntheticSceneParams sp;
+    sp.numPlanes = 4;
+    sp.sigma = 1.5;
+    sp.ratio = 5;
+    sp.noisyPlane = 2;
+    const cv::multihomography::SyntheticScene sc =
+        cv::multihomography::generateSyntheticScene(sp, 27);
+    RefineHomographiesParams params;
+    RefineHomographiesReport report;
+    std::vector<Mat> dlt, sub;
+    params.method = REFINE_HOMOGRAPHIES_DLT;
+    refineHomographies(sc.srcPoints, sc.dstPoints, dlt, report, params);
+    ASSERT_NE(0, report.status & REFINE_HOMOGRAPHIES_PLANE_UNDETERMINED);
+    params.method = REFINE_HOMOGRAPHIES_SUBSPACE;
+    refineHomographies(sc.srcPoints, sc.dstPoints, sub, report, params);
+    EXPECT_NE(0, report.status & REFINE_HOMOGRAPHIES_PLANES_REWEIGHTED);
+    const double eDlt =
+        cv::multihomography::homographyErrorIndex(dlt[2], sc.cleanSrc[2], sc.cleanDst[2]);
+    const double eSub =
+        cv::multihomography::homographyErrorIndex(sub[2], sc.cleanSrc[2], sc.cleanDst[2]);
+    std::printf("undetermined noisy plane: DLT %.1f px, SUBSPACE %.1f px\n", eDlt, eSub);
+    EXPECT_GT(eDlt, 1000.0);
+    EXPECT_LT(eSub, 0.1 * eDlt);
+}
+
 // One plane of 10^5 points beside two of 4: every method runs, the big plane's homography is as
 // accurate as its DLT or better, the small ones gain from it.
 TEST(MultiHomography_Degenerate, one_huge_plane_and_minimal_ones)

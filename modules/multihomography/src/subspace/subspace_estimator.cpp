@@ -44,7 +44,7 @@ JointProblem jointProblem(const std::vector<PlanePoints>& pixelPlanes,
         p.toOwn.push_back(frameChange(p.f, dlts[i].frame));
         const HomographyEstimate own =
             dltEstimate(dlts[i].points, dlts[i].dlt, dlts[i].frame, p.nl.weightSigma[i]);
-        const HomographyEstimate e = inFrame(own, dlts[i].frame, p.f);
+        const HomographyEstimate e = inFrame(own, p.toJoint[i]);
         p.h[i] = e.h;
         p.cov[i] = e.covariance;
         // The weight of (8) is made where the plane's DLT is, then carried exactly: with
@@ -215,6 +215,16 @@ void constrainPlanes(SubspaceFit& fit, const JointProblem& p, const std::vector<
     }
 }
 
+// planeUndetermined for some plane, each in its own frame at its noise level sigma[i] (pixels).
+bool someDltUndetermined(const std::vector<PlaneDlt>& dlts, const std::vector<double>& sigma)
+{
+    for (size_t i = 0; i < dlts.size(); i++)
+        if (planeUndetermined(dlts[i].points, sigma[i] * dlts[i].frame.s(),
+                              sigma[i] * dlts[i].frame.sp()))
+            return true;
+    return false;
+}
+
 // The transfer step (ours, doc/method.md "Step 8b"): (8) again, each column now the symmetric
 // transfer error (18) of its plane to second order about its homography in the subspace
 // (linearizeTransfer), weighted down as step 8 left it, and minimized from the model found.
@@ -230,10 +240,8 @@ void transferStep(SubspaceFit& fit, const JointProblem& p, const std::vector<Pla
     // An undetermined plane's (18) is flat across its points' line: its Gauss-Newton target
     // is then arbitrary (1700 px off on one scene of the paper's protocol), where the
     // constrained DLT stays near its DLT.
-    for (int i = 0; i < n; i++)
-        if (planeUndetermined(dlts[i].points, p.nl.sigma[i] * dlts[i].frame.s(),
-                              p.nl.sigma[i] * dlts[i].frame.sp()))
-            return;
+    if (someDltUndetermined(dlts, p.nl.sigma))
+        return;
     const TermCriteria& c = params.criteria;
     const int maxIt = (c.type & TermCriteria::COUNT) ? c.maxCount : 10000;
     const double eps = (c.type & TermCriteria::EPS) ? c.epsilon : 0.0;
@@ -378,7 +386,9 @@ MethodResult subspaceResult(const JointProblem& p, const std::vector<PlaneDlt>& 
     // estimate only while g h < kDltEquivalentMisfit = 10. Unweighted (8) keeps chi^2_5.
     std::vector<ConsistencyReference> refs(n);
     const double worst = *std::max_element(fit.consistency.begin(), fit.consistency.end());
-    if (weighted && worst > consistencyThreshold())
+    // A plane that its points do not determine is far outside the first order, and so is the
+    // motion it took part in: then every plane keeps chi^2_5.
+    if (weighted && worst > consistencyThreshold() && !someDltUndetermined(dlts, p.nl.sigma))
     {
         std::vector<Vector9d> h(n);
         for (int i = 0; i < n; i++)
@@ -399,8 +409,8 @@ MethodResult subspaceResult(const JointProblem& p, const std::vector<PlaneDlt>& 
         if (!shares[i])
         {
             r.status |= REFINE_HOMOGRAPHIES_INCONSISTENT_PLANE;
-            r.estimates[i] = inFrame(dltEstimate(d.points, d.dlt, d.frame, p.nl.sigma[i]),
-                                     d.frame, p.f);
+            r.estimates[i] =
+                inFrame(dltEstimate(d.points, d.dlt, d.frame, p.nl.sigma[i]), p.toJoint[i]);
             continue;
         }
         r.estimates[i].h = (fit.U * fit.x[i]).normalized();
