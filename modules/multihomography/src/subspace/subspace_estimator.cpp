@@ -352,10 +352,12 @@ SubspaceFit fitSubspace(const JointProblem& p, const std::vector<PlaneDlt>& dlts
     return fit;
 }
 
-// Step 8 and what the report shows of SUBSPACE: each plane's constrained homography with its
-// covariance, or its own DLT when it does not share the motion found.
+// The mean misfit g h (consistencyReferences) at which a plane's constrained homography is
+// expected to be as far off as its DLT (see subspaceResult).
 const double kDltEquivalentMisfit = 10.0;
 
+// Step 8 and what the report shows of SUBSPACE: each plane's constrained homography with its
+// covariance, or its own DLT when it does not share the motion found.
 MethodResult subspaceResult(const JointProblem& p, const std::vector<PlaneDlt>& dlts,
                             const SubspaceFit& fit, JointOutput output, bool weighted)
 {
