@@ -376,10 +376,6 @@ MethodResult subspaceResult(const JointProblem& p, const std::vector<PlaneDlt>& 
         return r;
     r.estimates.resize(n);
     std::vector<bool> shares(n);
-    SharedMotion m;
-    m.a = fit.U.col(0);
-    m.t = fit.core.model.t;
-    m.aTangent = tangentOffSubspace(m.a, m.t);
     // After a reweighting each plane is tested against its misfit's distribution given how (8)
     // weighed it (consistencyReferences, g chi^2_h). Once a plane is weighted down the motion
     // comes from the others, and their error adds to its misfit. Its constrained homography
@@ -390,7 +386,16 @@ MethodResult subspaceResult(const JointProblem& p, const std::vector<PlaneDlt>& 
     const double worst = *std::max_element(fit.consistency.begin(), fit.consistency.end());
     // A plane that its points do not determine is far outside the first order, and so is the
     // motion it took part in: then every plane keeps chi^2_5.
-    if (weighted && worst > consistencyThreshold() && !someDltUndetermined(dlts, p.nl.sigma))
+    const bool referenced =
+        weighted && worst > consistencyThreshold() && !someDltUndetermined(dlts, p.nl.sigma);
+    SharedMotion m;
+    if (referenced || output == JointOutput::COVARIANCES)
+    {
+        m.a = fit.U.col(0);
+        m.t = fit.core.model.t;
+        m.aTangent = tangentOffSubspace(m.a, m.t);
+    }
+    if (referenced)
     {
         std::vector<Vector9d> h(n);
         for (int i = 0; i < n; i++)
