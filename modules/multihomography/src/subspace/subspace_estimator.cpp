@@ -234,7 +234,7 @@ const int kTransferPasses = 2;
 const double kPassTolerance = 1e-6;
 
 void transferStep(SubspaceFit& fit, const JointProblem& p, const std::vector<PlaneDlt>& dlts,
-                  const std::vector<double>& inflation, const RefineHomographiesParams& params)
+                  const RefineHomographiesParams& params)
 {
     const int n = (int)dlts.size();
     // An undetermined plane's (18) is flat across its points' line: its Gauss-Newton target
@@ -267,7 +267,7 @@ void transferStep(SubspaceFit& fit, const JointProblem& p, const std::vector<Pla
             if (h[i].dot(modelColumn(fit.core.model, i)) < 0)
                 h[i] = -h[i];
             const Matrix9d NKinv = lt.information.lazyProduct(Kinv);
-            w[i] = informationWeight(h[i], (scale * scale / inflation[i]) *
+            w[i] = informationWeight(h[i], (scale * scale / fit.inflation[i]) *
                                                Kinv.transpose().lazyProduct(NKinv));
         }
         // A pass is itself one step of an iteration: (8) to 1e-6 of its value is enough.
@@ -348,7 +348,7 @@ SubspaceFit fitSubspace(const JointProblem& p, const std::vector<PlaneDlt>& dlts
             }
     }
     if (withTransferStep && params.weighted)
-        transferStep(fit, p, dlts, inflation, params);
+        transferStep(fit, p, dlts, params);
     return fit;
 }
 
